@@ -76,6 +76,14 @@ export interface OnnxPolicyOptions {
   numThreads?: number;
 }
 
+/** The reused input tensor of one batch size: `obs` is its data, filled before each run. */
+interface BatchTensors {
+  obs: Float32Array;
+  input: ort.Tensor;
+}
+
+const MAX_CACHED_BATCH_SIZES = 8;
+
 export class OnnxPolicy implements Policy {
   readonly name: string;
   readonly role: PolicyRole;
@@ -83,6 +91,7 @@ export class OnnxPolicy implements Policy {
   readonly actionSize: number;
   /** Runs one at a time: an onnxruntime-web session does not take overlapping runs. */
   private queue: Promise<unknown> = Promise.resolve();
+  private readonly io = new Map<number, BatchTensors>();
 
   private constructor(
     private readonly session: ort.InferenceSession,
@@ -131,8 +140,9 @@ export class OnnxPolicy implements Policy {
   }
 
   private async run(obs: Float32Array, batch: number): Promise<Float32Array> {
-    const input = new ort.Tensor('float32', obs, [batch, this.obsSize]);
-    const out = await this.session.run({ [this.metadata.inputName]: input });
+    const io = this.ioFor(batch);
+    io.obs.set(obs);
+    const out = await this.session.run({ [this.metadata.inputName]: io.input });
     const data = out[this.metadata.outputName].data as Float32Array;
     const actions = new Float32Array(batch * this.actionSize);
     for (let k = 0; k < actions.length; k++) {
@@ -143,6 +153,23 @@ export class OnnxPolicy implements Policy {
       actions[k] = a > 1 ? 1 : a < -1 ? -1 : a;
     }
     return actions;
+  }
+
+  /**
+   * The input tensor for a batch size, made once and reused: a fresh one per query costs ~5 µs of
+   * onnxruntime-web glue and feeds the garbage collector (`cli bench`). (A preallocated output
+   * tensor, `run(feeds, fetches)`, came back unfilled from the wasm backend: not used.)
+   */
+  private ioFor(batch: number): BatchTensors {
+    let io = this.io.get(batch);
+    if (!io) {
+      const obs = new Float32Array(batch * this.obsSize);
+      io = { obs, input: new ort.Tensor('float32', obs, [batch, this.obsSize]) };
+      // Batch sizes are few (the director asks for 1 or 2, the evaluator for its episode count).
+      if (this.io.size >= MAX_CACHED_BATCH_SIZES) this.io.clear();
+      this.io.set(batch, io);
+    }
+    return io;
   }
 
   async dispose(): Promise<void> {
