@@ -17,7 +17,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     t = sub.add_parser("train", help="train a policy (and export it to ONNX at the end)")
     t.add_argument("task", help="catch, throw (or test-reach)")
-    t.add_argument("--algo", default="td3", choices=["ddpg", "td3"])
+    t.add_argument("--algo", default="td3", choices=["ddpg", "td3", "td3bc"], help="td3bc: TD3+BC (needs --bc)")
     t.add_argument("--steps", type=int, default=300_000, help="total env transitions")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--envs", type=int, default=16, help="envs per env-server message")
@@ -41,6 +41,12 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--export-dir", type=Path, default=None)
     t.add_argument("--no-progress", action="store_true")
     t.add_argument("--minutes", type=float, default=None, help="wall-clock budget; stop and export when spent")
+    t.add_argument("--td3bc-alpha", type=float, default=None, help="TD3+BC λ: weight of the normalised Q term (2.5)")
+    t.add_argument("--actor-lr", type=float, default=None, help="actor learning rate")
+    t.add_argument("--critic-lr", type=float, default=None, help="critic learning rate")
+    t.add_argument("--target-noise", type=float, default=None, help="TD3 target policy smoothing σ (0.2)")
+    t.add_argument("--target-noise-clip", type=float, default=None, help="TD3 target noise clip (0.5)")
+    t.add_argument("--init-from", type=Path, default=None, help="start from a saved model (a run's warmstart/model.zip)")
 
     e = sub.add_parser("export", help="export a run's latest checkpoint to ONNX + metadata")
     e.add_argument("run_dir", type=Path)
@@ -90,11 +96,17 @@ def main(argv: list[str] | None = None) -> int:
                         "gradient_steps": args.gradient_steps,
                         "learning_starts": args.learning_starts,
                         "actor_freeze_updates": args.actor_freeze,
+                        "td3bc_alpha": args.td3bc_alpha,
+                        "actor_lr": args.actor_lr,
+                        "critic_lr": args.critic_lr,
+                        "target_policy_noise": args.target_noise,
+                        "target_noise_clip": args.target_noise_clip,
                     },
                     export=not args.no_export,
                     export_dir=args.export_dir,
                     progress=not args.no_progress,
                     minutes=args.minutes,
+                    init_from=args.init_from,
                 )
             )
             print(json.dumps(summary, default=str))

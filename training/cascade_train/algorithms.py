@@ -1,6 +1,7 @@
 """The algorithms as configured for Cascade: SB3's DDPG (seed Table 1) and TD3, with the pieces
 SB3 lacks as small extensions: separate actor/critic learning rates, exploration noise that decays
-linearly per finished episode, and a fixed input scaling layer taken from the env spec bounds.
+linearly per finished episode, a fixed input scaling layer taken from the env spec bounds, and
+TD3+BC (Fujimoto & Gu 2021): SB3's TD3 with a behaviour-cloning term in the actor loss.
 """
 
 from __future__ import annotations
@@ -102,7 +103,67 @@ class CascadeDDPG(_SplitLearningRates, DDPG):
     pass
 
 
-ALGORITHMS = {"ddpg": CascadeDDPG, "td3": CascadeTD3}
+class CascadeTD3BC(CascadeTD3):
+    """TD3+BC (Fujimoto & Gu 2021) on SB3's TD3: the actor minimises
+
+        -λ · mean Q1(s, π(s)) / mean|Q1(s, π(s))|  +  mean ‖π(s_bc) − a_bc‖²
+
+    with s from the replay batch and (s_bc, a_bc) a batch of the reference dataset (the
+    behaviour-cloning labels). The Q term's scale is divided out (its magnitude detached), so λ
+    alone sets how far the actor may leave the reference. SB3's critic update, delayed actor
+    updates and target networks are untouched: TD3.train builds its actor loss as
+    −critic.q1_forward(s, π(s)).mean(), so q1_forward is wrapped to return the per-sample value
+    whose negated mean is the loss above. Nothing else in TD3.train calls q1_forward.
+    Without a dataset (set_bc_data not called) it is plain TD3.
+    """
+
+    td3bc_alpha: float = 2.5
+    bc_batch_size: int = 256
+
+    def _setup_model(self) -> None:
+        super()._setup_model()
+        self.bc_obs: th.Tensor | None = None
+        self.bc_actions: th.Tensor | None = None
+        self._bc_generator = th.Generator().manual_seed(0)
+        self._td3bc_terms: dict[str, list[float]] = {"q_term": [], "bc_loss": [], "q_abs_mean": []}
+        original_q1 = self.critic.q1_forward
+
+        def actor_objective(obs: th.Tensor, actions: th.Tensor) -> th.Tensor:
+            q = original_q1(obs, actions)
+            if self.bc_obs is None or self.bc_actions is None:
+                return q
+            idx = th.randint(0, self.bc_obs.shape[0], (self.bc_batch_size,), generator=self._bc_generator)
+            bc_loss = th.mean((self.actor(self.bc_obs[idx]) - self.bc_actions[idx]) ** 2)
+            q_scale = q.abs().mean().detach().clamp_min(1e-6)
+            q_term = self.td3bc_alpha * q / q_scale
+            self._td3bc_terms["q_term"].append(float(q_term.mean().detach()))
+            self._td3bc_terms["bc_loss"].append(float(bc_loss.detach()))
+            self._td3bc_terms["q_abs_mean"].append(float(q_scale))
+            # −mean(q_term − bc_loss) = −λ·mean Q/mean|Q| + bc_loss
+            return q_term - bc_loss
+
+        # An instance attribute: the critic module's own method stays what SB3 saves and loads.
+        self.critic.q1_forward = actor_objective  # type: ignore[method-assign]
+
+    def set_bc_data(self, obs: np.ndarray, actions: np.ndarray, seed: int = 0) -> None:
+        """The (observation, reference action) pairs the BC term samples from."""
+        self.bc_obs = th.as_tensor(np.array(obs, dtype=np.float32))
+        self.bc_actions = th.as_tensor(np.clip(actions, -1, 1), dtype=th.float32)
+        self._bc_generator = th.Generator().manual_seed(seed)
+
+    def train(self, gradient_steps: int, batch_size: int = 100) -> None:
+        super().train(gradient_steps, batch_size)
+        for key, values in self._td3bc_terms.items():
+            if values:
+                self.logger.record(f"train/{key}", float(np.mean(values)))
+            values.clear()
+
+    def _excluded_save_params(self) -> list[str]:
+        # The dataset is reattached after loading (set_bc_data), not stored in every checkpoint.
+        return [*super()._excluded_save_params(), "bc_obs", "bc_actions", "_bc_generator", "_td3bc_terms"]
+
+
+ALGORITHMS = {"ddpg": CascadeDDPG, "td3": CascadeTD3, "td3bc": CascadeTD3BC}
 
 
 def make_model(
@@ -141,7 +202,7 @@ def make_model(
         "device": "cpu",
         "verbose": 0,
     }
-    if algo == "td3":
+    if algo in ("td3", "td3bc"):
         kwargs.update(
             policy_delay=hp["policy_delay"],
             target_policy_noise=hp["target_policy_noise"],
@@ -151,4 +212,6 @@ def make_model(
     model.actor_lr = float(hp["actor_lr"])
     model.critic_lr = float(hp["critic_lr"])
     model.actor_freeze_updates = int(hp.get("actor_freeze_updates", 0))
+    if algo == "td3bc":
+        model.td3bc_alpha = float(hp["td3bc_alpha"])
     return model

@@ -104,8 +104,9 @@ def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int
     return out
 
 
-def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: str, dagger_rounds: int = 0, dagger_episodes: int = 600, dagger_epochs: int = 6) -> dict:
-    """Fits model.actor to the reference actions (then DAgger rounds); fills the replay buffer."""
+def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: str, dagger_rounds: int = 0, dagger_episodes: int = 600, dagger_epochs: int = 6, prefill: bool = True) -> dict:
+    """Fits model.actor to the reference actions (then DAgger rounds); fills the replay buffer
+    (unless `prefill` is false). With epochs 0 and no DAgger the actor is left as it is."""
     started = time.monotonic()
     data = load_dataset(dataset_path)
     n = data["obs"].shape[0]
@@ -120,7 +121,7 @@ def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: 
     k = model.n_envs
     buffer = model.replay_buffer
     added = rows = 0
-    for start in range(0, n - k + 1, k):
+    for start in range(0, (n - k + 1) if prefill else 0, k):
         sl = slice(start, start + k)
         done = np.logical_or(data["terminated"][sl] > 0.5, data["truncated"][sl] > 0.5)
         infos = [{"TimeLimit.truncated": bool(tr > 0.5 and te < 0.5)} for te, tr in zip(data["terminated"][sl], data["truncated"][sl])]

@@ -24,12 +24,15 @@ def hyperparameters(algo: str, num_envs: int, overrides: dict[str, Any] | None =
         "gradient_steps": max(1, num_envs // 4),
         "num_envs": num_envs,
     }
-    if algo == "td3":
+    if algo in ("td3", "td3bc"):
         hp.update(policy_delay=2, target_policy_noise=0.2, target_noise_clip=0.5)
+    if algo == "td3bc":
+        # λ of TD3+BC (Fujimoto & Gu 2021; the paper's value): weight of the normalised Q term.
+        hp["td3bc_alpha"] = 2.5
     for key, value in (overrides or {}).items():
         if value is None:
             continue
-        if key not in hp and key != "actor_freeze_updates":
+        if key not in hp and key not in ("actor_freeze_updates", "td3bc_alpha"):
             raise ValueError(f"unknown hyperparameter {key!r}")
         hp[key] = value
     return hp

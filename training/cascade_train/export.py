@@ -19,6 +19,7 @@ import torch as th
 from torch import nn
 
 from .algorithms import ALGORITHMS
+from .onnx_fold import fold_file
 from .paths import POLICIES_DIR
 from .spec import TEST_ENVS
 
@@ -105,6 +106,8 @@ def export_model(model, spec_entry: dict, name: str, out_dir: Path, meta: dict) 
             dynamo=False,
         )
     onnx.checker.check_model(onnx.load(str(onnx_path)))
+    # One Gemm instead of Cast/Flatten/Sub/Mul/Gemm: same function, a cheaper query (onnx_fold.py).
+    fold_file(onnx_path)
 
     golden_obs = golden_observations(model, obs_space, seed=meta.get("seed", 0))
     with th.no_grad():
@@ -163,10 +166,14 @@ def warmstart_counts(bc: dict, summary: dict) -> dict:
     }
 
 
-def reproduce_command(args: dict, bc_command: str | None = None) -> str:
+def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict | None = None) -> str:
+    """The shell command that makes this run again; with `warm_args` (the args of the run whose
+    warm start `--init-from` loaded) that run's command comes first."""
     parts = ["bash scripts/setup-python.sh &&"]
     if bc_command:
         parts += [bc_command, "&&"]
+    if warm_args is not None:
+        parts += [reproduce_command(warm_args).removeprefix("bash scripts/setup-python.sh && "), "&&"]
     parts += ["training/.venv/bin/python -m cascade_train train", args["task"]]
     parts += ["--algo", args["algo"], "--steps", str(args["steps"]), "--seed", str(args["seed"])]
     parts += ["--envs", str(args["num_envs"])]
@@ -184,12 +191,30 @@ def reproduce_command(args: dict, bc_command: str | None = None) -> str:
         "gradient_steps": "--gradient-steps",
         "learning_starts": "--learning-starts",
         "actor_freeze_updates": "--actor-freeze",
+        "td3bc_alpha": "--td3bc-alpha",
+        "actor_lr": "--actor-lr",
+        "critic_lr": "--critic-lr",
+        "target_policy_noise": "--target-noise",
+        "target_noise_clip": "--target-noise-clip",
     }
     for key, flag in flags.items():
         value = (args.get("hp_overrides") or {}).get(key)
         if value is not None:
             parts += [flag, str(value)]
+    if args.get("init_from") not in (None, "None"):
+        parts += ["--init-from", str(args["init_from"])]
+    if args.get("env_config"):
+        parts += ["--config", "'" + json.dumps(args["env_config"], separators=(",", ":")) + "'"]
     return " ".join(parts)
+
+
+def warm_start_args(summary: dict) -> dict | None:
+    """The args of the run whose warm start this run was initialised from (--init-from), if known."""
+    run = (summary.get("warmStart") or {}).get("run")
+    state_path = Path(run) / "checkpoint" / "state.json" if run else None
+    if state_path is None or not state_path.exists():
+        return None
+    return json.loads(state_path.read_text())["args"]
 
 
 def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = False) -> dict:
@@ -210,6 +235,8 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
         bc = summary.get("behaviourCloning")
         if warmstart:
             algorithm = "behaviour cloning + DAgger of the reference controller (no RL updates)"
+        elif algo == "td3bc":
+            algorithm = f"TD3+BC fine-tuning (SB3 {stable_baselines3.__version__} TD3, BC term in the actor loss) of the behaviour cloning + DAgger warm start of the reference controller"
         elif bc:
             algorithm = f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__}), warm-started by behaviour cloning + DAgger of the reference controller"
         else:
@@ -222,11 +249,17 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
             **(warmstart_counts(bc, summary) if warmstart else {
                 "steps": summary["steps"],
                 "episodes": summary["episodes"],
+                "rlUpdates": summary.get("rlUpdates"),
+                "actorUpdates": summary.get("actorUpdates"),
                 "trainingSeconds": summary["trainingSeconds"],
             }),
+            **({"warmStart": summary["warmStart"]} if summary.get("warmStart") else {}),
+            # Reward weights etc. the policy was trained with; it runs (and was evaluated) in the
+            # default env, whose spec hash is the one above.
+            **({"trainingEnvConfig": summary["envConfig"]} if summary.get("envConfig") else {}),
             "behaviourCloning": summary.get("behaviourCloning"),
             "machine": machine_description(),
-            "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand")) + (f" && training/.venv/bin/python -m cascade_train export {run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir} --warmstart" if warmstart else ""),
+            "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand"), warm_start_args(summary)) + (f" && training/.venv/bin/python -m cascade_train export {run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir} --warmstart" if warmstart else ""),
         }
         return export_model(model, env.spec_entry, task, out, meta)
     finally:

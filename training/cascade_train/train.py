@@ -72,9 +72,36 @@ class TrainArgs:
     """show the progress bar"""
     minutes: float | None = None
     """wall-clock budget: stop (checkpoint, plot, export) once the run has trained this long"""
+    init_from: Path | None = None
+    """start from this saved model (e.g. another run's warmstart/model.zip) instead of cloning"""
 
     def resolved_run_dir(self) -> Path:
         return self.run_dir or RUNS_DIR / f"{self.task}-{self.algo}-s{self.seed}"
+
+
+def attach_bc_data(model, args: TrainArgs) -> None:
+    """TD3+BC: the reference dataset's (obs, clean reference action) pairs feed the BC term."""
+    if args.algo != "td3bc":
+        return
+    if args.bc_dataset is None:
+        raise ValueError("--algo td3bc needs --bc DATASET (its reference actions are the BC targets)")
+    from .bc import load_dataset
+
+    data = load_dataset(args.bc_dataset)
+    model.set_bc_data(data["obs"], data["reference_action"], seed=args.seed)
+
+
+def warm_start_record(init_from: Path) -> dict:
+    """What the model loaded by --init-from is: its file and, if it is a run's warmstart, that run's
+    behaviour-cloning summary (its wall time counts towards this policy's training time)."""
+    record: dict = {"from": str(init_from)}
+    summary_path = Path(init_from).parent.parent / "summary.json"
+    if summary_path.exists():
+        summary = json.loads(summary_path.read_text())
+        record["run"] = str(summary_path.parent)
+        record["behaviourCloning"] = summary.get("behaviourCloning")
+        record["seconds"] = (summary.get("behaviourCloning") or {}).get("seconds", 0.0)
+    return record
 
 
 # A throw counts as a success for the progress display when its release velocity is this close.
@@ -151,8 +178,12 @@ class TrainingMonitor(BaseCallback):
         values = self.model.logger.name_to_value
         losses = {
             "actor_loss": values.get("train/actor_loss", float("nan")),
+            # SB3's critic loss: the two critics' mean squared TD errors, summed.
             "critic_loss": values.get("train/critic_loss", float("nan")),
         }
+        if self.args.algo == "td3bc":
+            for key in ("q_term", "bc_loss", "q_abs_mean"):
+                losses[key] = values.get(f"train/{key}", float("nan"))
         row = {
             "step": self.num_timesteps,
             "episodes": self.state["episodes"],
@@ -224,6 +255,7 @@ def train(args: TrainArgs) -> dict:
             state.update({k: v for k, v in saved.items() if k not in ("steps", "args")})
             model = ALGORITHMS[args.algo].load(ckpt / "model.zip", env=env, device="cpu")
             model.load_replay_buffer(ckpt / "replay.pkl")
+            attach_bc_data(model, args)
             print(f"resuming {run_dir.name} at step {model.num_timesteps}", flush=True)
         else:
             if args.resume:
@@ -231,19 +263,31 @@ def train(args: TrainArgs) -> dict:
             for stale in ("charts.csv", "losses.csv"):
                 (run_dir / stale).unlink(missing_ok=True)
             model = make_model(args.algo, env, seed=args.seed, hp=hp, tensorboard_log=None)
+            if args.init_from is not None:
+                model.set_parameters(str(args.init_from), exact_match=True, device="cpu")
+                model.actor_target.load_state_dict(model.actor.state_dict())
+                state["warmStart"] = warm_start_record(args.init_from)
+                print(f"initialised from {args.init_from}", flush=True)
             if args.bc_dataset is not None:
                 from .bc import behaviour_clone
 
+                # The dataset's rewards are the default weights': with other reward weights they
+                # would be wrong in the replay buffer, so the critic then learns from rollouts only.
+                prefill = "rewards" not in args.env_config
+                if not prefill:
+                    print("non-default rewards: the reference transitions stay out of the replay buffer", flush=True)
                 bc = behaviour_clone(
                     model,
                     args.bc_dataset,
-                    epochs=args.bc_epochs,
+                    epochs=0 if args.init_from is not None else args.bc_epochs,
                     seed=args.seed,
                     task=args.task,
-                    dagger_rounds=args.dagger_rounds,
+                    dagger_rounds=0 if args.init_from is not None else args.dagger_rounds,
                     dagger_episodes=args.dagger_episodes,
                     dagger_epochs=args.dagger_epochs,
+                    prefill=prefill,
                 )
+                attach_bc_data(model, args)
                 state["behaviourCloning"] = bc
                 print(f"behaviour cloning: {bc}", flush=True)
                 # Kept apart so the warm start alone can be exported and compared with the
@@ -280,6 +324,7 @@ def train(args: TrainArgs) -> dict:
         env.close()
 
     bc_seconds = (state.get("behaviourCloning") or {}).get("seconds", 0.0)
+    bc_seconds += (state.get("warmStart") or {}).get("seconds", 0.0)
     summary = {
         "task": args.task,
         "algo": args.algo,
@@ -289,6 +334,11 @@ def train(args: TrainArgs) -> dict:
         # Wall clock of the whole run, behaviour cloning included (the dataset's own time is in it).
         "trainingSeconds": round(wall + bc_seconds + (state.get("behaviourCloning") or {}).get("datasetSeconds", 0.0), 1),
         "interrupted": interrupted,
+        "rlUpdates": int(model._n_updates),
+        # Actor updates: every policy_delay-th update once the freeze is over (TD3 and TD3+BC).
+        "actorUpdates": max(0, int(model._n_updates) - int(getattr(model, "actor_freeze_updates", 0))) // int(getattr(model, "policy_delay", 1)),
+        "envConfig": args.env_config,
+        "warmStart": state.get("warmStart"),
         "hyperparameters": hp,
         "behaviourCloning": state.get("behaviourCloning"),
         "runDir": str(run_dir),
