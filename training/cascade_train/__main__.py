@@ -46,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--critic-lr", type=float, default=None, help="critic learning rate")
     t.add_argument("--target-noise", type=float, default=None, help="TD3 target policy smoothing σ (0.2)")
     t.add_argument("--target-noise-clip", type=float, default=None, help="TD3 target noise clip (0.5)")
+    t.add_argument("--relative-release-weight", type=float, default=0.0, help="throw: extra reward −K·relative release velocity error")
     t.add_argument("--init-from", type=Path, default=None, help="start from a saved model (a run's warmstart/model.zip)")
 
     e = sub.add_parser("export", help="export a run's latest checkpoint to ONNX + metadata")
@@ -107,6 +108,7 @@ def main(argv: list[str] | None = None) -> int:
                     progress=not args.no_progress,
                     minutes=args.minutes,
                     init_from=args.init_from,
+                    relative_release_weight=args.relative_release_weight,
                 )
             )
             print(json.dumps(summary, default=str))

@@ -203,6 +203,8 @@ def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict
             parts += [flag, str(value)]
     if args.get("init_from") not in (None, "None"):
         parts += ["--init-from", str(args["init_from"])]
+    if args.get("relative_release_weight"):
+        parts += ["--relative-release-weight", str(args["relative_release_weight"])]
     if args.get("env_config"):
         parts += ["--config", "'" + json.dumps(args["env_config"], separators=(",", ":")) + "'"]
     return " ".join(parts)
@@ -257,6 +259,7 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
             # Reward weights etc. the policy was trained with; it runs (and was evaluated) in the
             # default env, whose spec hash is the one above.
             **({"trainingEnvConfig": summary["envConfig"]} if summary.get("envConfig") else {}),
+            **({"trainingRelativeReleaseWeight": summary["relativeReleaseWeight"]} if summary.get("relativeReleaseWeight") else {}),
             "behaviourCloning": summary.get("behaviourCloning"),
             "machine": machine_description(),
             "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand"), warm_start_args(summary)) + (f" && training/.venv/bin/python -m cascade_train export {run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir} --warmstart" if warmstart else ""),

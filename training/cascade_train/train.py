@@ -74,6 +74,8 @@ class TrainArgs:
     """wall-clock budget: stop (checkpoint, plot, export) once the run has trained this long"""
     init_from: Path | None = None
     """start from this saved model (e.g. another run's warmstart/model.zip) instead of cloning"""
+    relative_release_weight: float = 0.0
+    """throw: add −K · relative release-velocity error at release to the reward (reward_shaping.py)"""
 
     def resolved_run_dir(self) -> Path:
         return self.run_dir or RUNS_DIR / f"{self.task}-{self.algo}-s{self.seed}"
@@ -246,6 +248,10 @@ def train(args: TrainArgs) -> dict:
     set_random_seed(args.seed)
 
     env = EnvServerVecEnv(args.task, args.num_envs, seed=args.seed, config=args.env_config)
+    if args.relative_release_weight:
+        from .reward_shaping import RelativeReleaseReward
+
+        env = RelativeReleaseReward(env, args.relative_release_weight)
     hp = hyperparameters(args.algo, args.num_envs, args.hp_overrides)
     state = {"episodes": 0, "wall_seconds": 0.0, "args": json.loads(json.dumps(asdict(args), default=str))}
     ckpt = run_dir / "checkpoint"
@@ -273,7 +279,7 @@ def train(args: TrainArgs) -> dict:
 
                 # The dataset's rewards are the default weights': with other reward weights they
                 # would be wrong in the replay buffer, so the critic then learns from rollouts only.
-                prefill = "rewards" not in args.env_config
+                prefill = "rewards" not in args.env_config and not args.relative_release_weight
                 if not prefill:
                     print("non-default rewards: the reference transitions stay out of the replay buffer", flush=True)
                 bc = behaviour_clone(
@@ -338,6 +344,7 @@ def train(args: TrainArgs) -> dict:
         # Actor updates: every policy_delay-th update once the freeze is over (TD3 and TD3+BC).
         "actorUpdates": max(0, int(model._n_updates) - int(getattr(model, "actor_freeze_updates", 0))) // int(getattr(model, "policy_delay", 1)),
         "envConfig": args.env_config,
+        "relativeReleaseWeight": args.relative_release_weight,
         "warmStart": state.get("warmStart"),
         "hyperparameters": hp,
         "behaviourCloning": state.get("behaviourCloning"),
