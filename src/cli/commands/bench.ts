@@ -3,6 +3,7 @@
 import { parseArgs, printJsonLine } from '../args';
 import { createJugglerSession } from '../../control/index';
 import type { Policy } from '../../control/policy';
+import { readCpuTimes, stealPercent } from '../cpuSteal';
 import { loadLearnedPolicies, loadReferencePolicies, type PolicyPair } from './juggle';
 
 const USAGE = `usage: npm run -s cli -- bench [--json] [--quick] [--controller learned|reference]
@@ -14,6 +15,8 @@ Measures (medians):
   physicsMicros    the physics of one control step inside that loop (world.step), and
                    the physics layer's own benchPhysics() as physicsBench
   realtimeFactor   simulated seconds per wall second of the full loop (10000 / stepMicros)
+  stepMicrosP10    the fastest tenth of the loop's windows: nearer the loop's own cost when the
+                   machine is shared (cpuStealPercent: CPU time the VM's host took meanwhile)
 plus the notation benchmark and the env server's envServerStepsPerSecond (64 envs a message).
   --controller C   policies for the loop: learned (default when policies/ has them) or reference
   --quick          fewer repetitions (a smoke run)
@@ -43,6 +46,9 @@ function timed(p: Policy, samples: number[]): Policy {
 
 interface LoopBench {
   stepMicros: number;
+  stepMicrosP10: number;
+  /** Percent of the machine's CPU time the host stole during the loop (null: not Linux). */
+  cpuStealPercent: number | null;
   policyMicros: number;
   /** Mean policy query, µs (the median hides a slow tail, which the step time does not). */
   policyMicrosMean: number;
@@ -85,6 +91,7 @@ async function benchLoop(
   const stepWindows: number[] = [];
   const physicsWindows: number[] = [];
   policySamples.length = 0;
+  const cpuBefore = readCpuTimes();
   for (let w = 0; w < windows; w++) {
     physicsMs = 0;
     const t = performance.now();
@@ -92,9 +99,13 @@ async function benchLoop(
     stepWindows.push(((performance.now() - t) * 1000) / perWindow);
     physicsWindows.push((physicsMs * 1000) / perWindow);
   }
+  const cpuSteal = stealPercent(cpuBefore, readCpuTimes());
   const stepMicros = median(stepWindows);
+  const sorted = [...stepWindows].sort((a, b) => a - b);
   return {
     stepMicros,
+    stepMicrosP10: sorted[Math.floor(0.1 * (sorted.length - 1))],
+    cpuStealPercent: cpuSteal,
     policyMicros: median(policySamples),
     policyMicrosMean: policySamples.reduce((a, b) => a + b, 0) / Math.max(1, policySamples.length),
     policyQueriesPerStep: policySamples.length / (windows * perWindow),
@@ -192,7 +203,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stderr.write(
       [
         `full loop (pattern 7, ${loop.loopBalls} balls in play, ${controller} controller): ${f(loop.stepMicros)} µs/step, ${f(loop.realtimeFactor)}x real time`,
-        `  policy query ${f(loop.policyMicros)} µs, physics ${f(loop.physicsMicros)} µs per step`,
+        `  policy query ${f(loop.policyMicros)} µs, physics ${f(loop.physicsMicros)} µs per step; fastest tenth of windows ${f(loop.stepMicrosP10)} µs/step; CPU stolen by the host meanwhile ${loop.cpuStealPercent === null ? 'unknown' : f(loop.cpuStealPercent) + ' %'}`,
         `physicsBench: ${JSON.stringify(physics)}`,
         `notation: ${JSON.stringify(notation)}`,
         `envServerStepsPerSecond: ${server?.envServerStepsPerSecond ?? 'null'}`,
