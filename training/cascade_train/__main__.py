@@ -47,6 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--target-noise", type=float, default=None, help="TD3 target policy smoothing σ (0.2)")
     t.add_argument("--target-noise-clip", type=float, default=None, help="TD3 target noise clip (0.5)")
     t.add_argument("--relative-release-weight", type=float, default=0.0, help="throw: extra reward −K·relative release velocity error")
+    t.add_argument("--bc-replay-labels", action="store_true", help="td3bc: BC term also on reference labels of replay states")
     t.add_argument("--init-from", type=Path, default=None, help="start from a saved model (a run's warmstart/model.zip)")
 
     e = sub.add_parser("export", help="export a run's latest checkpoint to ONNX + metadata")
@@ -109,6 +110,7 @@ def main(argv: list[str] | None = None) -> int:
                     minutes=args.minutes,
                     init_from=args.init_from,
                     relative_release_weight=args.relative_release_weight,
+                    bc_replay_labels=args.bc_replay_labels,
                 )
             )
             print(json.dumps(summary, default=str))

@@ -6,7 +6,7 @@ TD3+BC (Fujimoto & Gu 2021): SB3's TD3 with a behaviour-cloning term in the acto
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import torch as th
@@ -109,7 +109,8 @@ class CascadeTD3BC(CascadeTD3):
         -λ · mean Q1(s, π(s)) / mean|Q1(s, π(s))|  +  mean ‖π(s_bc) − a_bc‖²
 
     with s from the replay batch and (s_bc, a_bc) a batch of the reference dataset (the
-    behaviour-cloning labels). The Q term's scale is divided out (its magnitude detached), so λ
+    behaviour-cloning labels); with a `bc_labeller` the BC term also fits the reference's own
+    actions on the replay batch's states (π(s) against the env server's labels). The Q term's scale is divided out (its magnitude detached), so λ
     alone sets how far the actor may leave the reference. SB3's critic update, delayed actor
     updates and target networks are untouched: TD3.train builds its actor loss as
     −critic.q1_forward(s, π(s)).mean(), so q1_forward is wrapped to return the per-sample value
@@ -124,6 +125,8 @@ class CascadeTD3BC(CascadeTD3):
         super()._setup_model()
         self.bc_obs: th.Tensor | None = None
         self.bc_actions: th.Tensor | None = None
+        # obs (numpy) -> reference actions; set to the env server's reference op to label states.
+        self.bc_labeller: Callable[[np.ndarray], np.ndarray] | None = None
         self._bc_generator = th.Generator().manual_seed(0)
         self._td3bc_terms: dict[str, list[float]] = {"q_term": [], "bc_loss": [], "q_abs_mean": []}
         original_q1 = self.critic.q1_forward
@@ -134,6 +137,11 @@ class CascadeTD3BC(CascadeTD3):
                 return q
             idx = th.randint(0, self.bc_obs.shape[0], (self.bc_batch_size,), generator=self._bc_generator)
             bc_loss = th.mean((self.actor(self.bc_obs[idx]) - self.bc_actions[idx]) ** 2)
+            if self.bc_labeller is not None:
+                # Online DAgger-style labels: the reference's actions on the replay batch's states
+                # (those the fine-tuned actor and its exploration visit), averaged with the above.
+                labels = th.as_tensor(np.clip(self.bc_labeller(obs.detach().numpy()), -1, 1))
+                bc_loss = 0.5 * (bc_loss + th.mean((actions - labels) ** 2))
             q_scale = q.abs().mean().detach().clamp_min(1e-6)
             q_term = self.td3bc_alpha * q / q_scale
             self._td3bc_terms["q_term"].append(float(q_term.mean().detach()))
@@ -160,7 +168,7 @@ class CascadeTD3BC(CascadeTD3):
 
     def _excluded_save_params(self) -> list[str]:
         # The dataset is reattached after loading (set_bc_data), not stored in every checkpoint.
-        return [*super()._excluded_save_params(), "bc_obs", "bc_actions", "_bc_generator", "_td3bc_terms"]
+        return [*super()._excluded_save_params(), "bc_obs", "bc_actions", "bc_labeller", "_bc_generator", "_td3bc_terms"]
 
 
 ALGORITHMS = {"ddpg": CascadeDDPG, "td3": CascadeTD3, "td3bc": CascadeTD3BC}

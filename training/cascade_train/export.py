@@ -203,6 +203,8 @@ def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict
             parts += [flag, str(value)]
     if args.get("init_from") not in (None, "None"):
         parts += ["--init-from", str(args["init_from"])]
+    if args.get("bc_replay_labels"):
+        parts += ["--bc-replay-labels"]
     if args.get("relative_release_weight"):
         parts += ["--relative-release-weight", str(args["relative_release_weight"])]
     if args.get("env_config"):

@@ -74,6 +74,8 @@ class TrainArgs:
     """wall-clock budget: stop (checkpoint, plot, export) once the run has trained this long"""
     init_from: Path | None = None
     """start from this saved model (e.g. another run's warmstart/model.zip) instead of cloning"""
+    bc_replay_labels: bool = False
+    """td3bc: the BC term also fits the reference's labels of the replay batch's states"""
     relative_release_weight: float = 0.0
     """throw: add −K · relative release-velocity error at release to the reward (reward_shaping.py)"""
 
@@ -81,10 +83,13 @@ class TrainArgs:
         return self.run_dir or RUNS_DIR / f"{self.task}-{self.algo}-s{self.seed}"
 
 
-def attach_bc_data(model, args: TrainArgs) -> None:
-    """TD3+BC: the reference dataset's (obs, clean reference action) pairs feed the BC term."""
+def attach_bc_data(model, args: TrainArgs, server=None) -> None:
+    """TD3+BC: the reference dataset's (obs, clean reference action) pairs feed the BC term, and
+    with --bc-replay-labels the env server's reference labels of replay states too."""
     if args.algo != "td3bc":
         return
+    if args.bc_replay_labels:
+        model.bc_labeller = server.reference
     if args.bc_dataset is None:
         raise ValueError("--algo td3bc needs --bc DATASET (its reference actions are the BC targets)")
     from .bc import load_dataset
@@ -248,6 +253,7 @@ def train(args: TrainArgs) -> dict:
     set_random_seed(args.seed)
 
     env = EnvServerVecEnv(args.task, args.num_envs, seed=args.seed, config=args.env_config)
+    server = env.server
     if args.relative_release_weight:
         from .reward_shaping import RelativeReleaseReward
 
@@ -261,7 +267,7 @@ def train(args: TrainArgs) -> dict:
             state.update({k: v for k, v in saved.items() if k not in ("steps", "args")})
             model = ALGORITHMS[args.algo].load(ckpt / "model.zip", env=env, device="cpu")
             model.load_replay_buffer(ckpt / "replay.pkl")
-            attach_bc_data(model, args)
+            attach_bc_data(model, args, server)
             print(f"resuming {run_dir.name} at step {model.num_timesteps}", flush=True)
         else:
             if args.resume:
@@ -293,7 +299,7 @@ def train(args: TrainArgs) -> dict:
                     dagger_epochs=args.dagger_epochs,
                     prefill=prefill,
                 )
-                attach_bc_data(model, args)
+                attach_bc_data(model, args, server)
                 state["behaviourCloning"] = bc
                 print(f"behaviour cloning: {bc}", flush=True)
                 # Kept apart so the warm start alone can be exported and compared with the
@@ -345,6 +351,7 @@ def train(args: TrainArgs) -> dict:
         "actorUpdates": max(0, int(model._n_updates) - int(getattr(model, "actor_freeze_updates", 0))) // int(getattr(model, "policy_delay", 1)),
         "envConfig": args.env_config,
         "relativeReleaseWeight": args.relative_release_weight,
+        "bcReplayLabels": args.bc_replay_labels,
         "warmStart": state.get("warmStart"),
         "hyperparameters": hp,
         "behaviourCloning": state.get("behaviourCloning"),

@@ -78,3 +78,26 @@ def test_without_bc_data_it_is_plain_td3():
             )
     finally:
         env.close()
+
+
+def test_replay_labels_join_the_bc_term():
+    env = EnvServerVecEnv("test-reach", 2)
+    try:
+        model = _model(env, alpha=0.7)
+        obs, actions = _bc_data(env)
+        model.set_bc_data(obs, actions, seed=5)
+        model.bc_batch_size = 32
+        label = np.array([-0.5, 0.2, 0.1][: env.action_space.shape[0]], np.float32)
+        model.bc_labeller = lambda o: np.tile(label, (o.shape[0], 1))
+        batch = th.as_tensor(obs[:16])
+        with th.no_grad():
+            pi = model.actor(batch)
+            objective = model.critic.q1_forward(batch, pi)
+            idx = th.randint(0, obs.shape[0], (32,), generator=th.Generator().manual_seed(5))
+            q = th.cat(model.critic(batch, pi), dim=1)[:, :1]
+            bc = th.mean((model.actor(th.as_tensor(obs)[idx]) - th.as_tensor(actions)[idx]) ** 2)
+            on_replay = th.mean((pi - th.as_tensor(label)) ** 2)
+            want = 0.7 * q / q.abs().mean() - 0.5 * (bc + on_replay)
+        np.testing.assert_allclose(objective.numpy(), want.numpy(), rtol=1e-5, atol=1e-6)
+    finally:
+        env.close()
