@@ -65,6 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--base-metadata", type=Path, default=None, help="metadata of the policy being refitted (default policies/<role>.json)")
     args = p.parse_args(argv)
 
+    th.set_num_threads(1)  # the machine's other core runs the env server (and other work)
     th.manual_seed(args.seed)
     started = time.time()
     base_meta_path = args.base_metadata or (POLICIES_DIR / f"{args.role}.json")
