@@ -22,7 +22,8 @@ const USAGE = `usage: npx tsx src/server/directorDataset.ts --out-catch FILE [--
   --seconds S         simulated seconds per pattern (default 10)
   --seed S            draws the patterns, hand periods and session seeds (default 1)
   --policies DIR      the learned policies to run (default policies)
-  --every K           keep every K-th query of a role (default 1)`;
+  --every K           keep every K-th query of a role (default 1)
+  --wind-max W        a wind drawn uniformly in [-W, W] m/s² per pattern (default 0)`;
 
 interface Recorded {
   obs: number[];
@@ -86,6 +87,7 @@ async function main(argv: string[]): Promise<number> {
       seed: { type: 'number', default: 1 },
       policies: { type: 'string', default: 'policies' },
       every: { type: 'number', default: 1 },
+      'wind-max': { type: 'number', default: 0 },
     },
     USAGE,
   );
@@ -101,6 +103,8 @@ async function main(argv: string[]): Promise<number> {
   if (!Number.isInteger(count) || count < 1) throw new UsageError('--patterns must be >= 1', USAGE);
   if (!(seconds > 0)) throw new UsageError('--seconds must be > 0', USAGE);
   if (!Number.isInteger(every) || every < 1) throw new UsageError('--every must be >= 1', USAGE);
+  const windMax = flags['wind-max'] as number;
+  if (!(windMax >= 0)) throw new UsageError('--wind-max must be >= 0', USAGE);
 
   const loaded = await loadLearnedPolicies(String(flags.policies));
   if (!loaded.ok) {
@@ -126,9 +130,10 @@ async function main(argv: string[]): Promise<number> {
     chosen.push(pattern);
     // Hand periods across the range the envs are trained on (0.4–0.6 s), seeds fresh per pattern.
     const handPeriodS = 0.44 + 0.12 * rng();
+    const windMps2 = windMax > 0 ? windMax * (2 * rng() - 1) : 0;
     const created = createJugglerSession({
       pattern,
-      options: { handPeriodS, seed: 1000 + n },
+      options: { handPeriodS, windMps2, seed: 1000 + n },
       policies: {
         catch: recording(loaded.policies.catch, reference.catch, stores.catch, every),
         throw: recording(loaded.policies.throw, reference.throw, stores.throw, every),
@@ -153,6 +158,7 @@ async function main(argv: string[]): Promise<number> {
     secondsPerPattern: seconds,
     seed: flags.seed,
     every,
+    windMax,
     sustained,
     drops,
     policies: String(flags.policies),
