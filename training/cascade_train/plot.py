@@ -33,6 +33,9 @@ def run_label(run: Path, task: str) -> str:
         args = json.loads(state.read_text()).get("args", {})
         warm = args.get("bc_dataset") not in (None, "None")
         label += ", BC+DAgger warm start" if warm else ", from scratch"
+        if (args.get("env_config") or {}).get("rewards") or args.get("relative_release_weight"):
+            # Its rewards are not on the same scale as the default-weight runs'.
+            label += ", own reward weights"
     return label
 
 
