@@ -60,7 +60,7 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
     for ax in (ax_r, ax_s):
         ax.grid(alpha=0.3)
         if runs:
-            ax.legend()
+            ax.legend(fontsize=7)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=100)
