@@ -253,43 +253,23 @@ function asyncTransition(
     if (!found.ok) return notFound(from, to, maxThrow, maxBeats, found);
     throws = found.throws;
   }
-  const addedAt = throws.filter((t) => t.event === 'add').map((t) => t.beat);
-  const removedAt = throws.filter((t) => t.event === 'remove').map((t) => t.beat);
-  const fromName = from.normalized || from.input;
-  const toName = to.normalized || to.input;
-  const text =
-    throws.length === 0
-      ? `${fromName} -> ${toName}: no throws needed (same state ${bitsText(start) || 'empty'})`
-      : `${fromName} -> ${toName}: throw ${transitionThrowsText(throws)}, then ${toName}` +
-        notes(addedAt.length > 0, removedAt.length > 0);
   // Hands alternate with the absolute beat: right on even beats.
   const hands: TransitionHandThrow[] = throws.map((t) => {
     const hand = ((startParity + t.beat) % 2) as Hand;
     const dest = t.value > 0 ? (((startParity + t.beat + t.value) % 2) as Hand) : hand;
     return { beat: t.beat, hand, value: t.value, dest, cross: false, event: t.event };
   });
-  return {
-    ok: true,
-    value: {
-      from: fromName,
-      to: toName,
-      fromBalls: from.balls,
-      toBalls: to.balls,
-      fromState: from.state,
-      toState: to.state,
-      throws,
-      values: throws.map((t) => t.value),
-      addedAt,
-      removedAt,
-      text,
-      kind: 'async',
-      startParity,
-      beats: throws.length,
-      hands,
-      syncBeats: [],
-      notation: throws.map((t) => throwValueChar(t.value)).join(''),
-    },
-  };
+  return transitionResult(from, to, {
+    kind: 'async',
+    startParity,
+    beats: throws.length,
+    throws,
+    hands,
+    syncBeats: [],
+    sameState: bitsText(start) || 'empty',
+    throwText: transitionThrowsText(throws),
+    notation: throws.map((t) => throwValueChar(t.value)).join(''),
+  });
 }
 
 /** A pattern with sync pairs on either side: the hand-aware search (src/siteswap/handTransition.ts). */
@@ -342,21 +322,37 @@ function handTransition(
     if (!found.ok) return notFound(from, to, maxThrow, maxBeats, found);
     beats = found.beats;
   }
-  const found = { beats };
   const hands = beats.flatMap((b) => b.hands);
-  const throws: TransitionThrow[] = hands.map((t) => ({
-    beat: t.beat,
-    value: t.value,
-    event: t.event,
-  }));
-  const addedAt = hands.filter((t) => t.event === 'add').map((t) => t.beat);
-  const removedAt = hands.filter((t) => t.event === 'remove').map((t) => t.beat);
+  return transitionResult(from, to, {
+    kind: 'sync',
+    startParity,
+    beats: beats.length,
+    throws: hands.map((t) => ({ beat: t.beat, value: t.value, event: t.event })),
+    hands,
+    syncBeats: beats.filter((b) => b.sync).map((b) => b.beat),
+    sameState: from.state || handStateText(start),
+    throwText: beatPieces(beats, true).join(' '),
+    notation: beatPieces(beats, false).join(''),
+  });
+}
+
+/** What both searches found, as the Transition value (names, ball events, the one-line text). */
+function transitionResult(
+  from: Pattern,
+  to: Pattern,
+  t: Pick<
+    Transition,
+    'kind' | 'startParity' | 'beats' | 'throws' | 'hands' | 'syncBeats' | 'notation'
+  > & { sameState: string; throwText: string },
+): Result<Transition, TransitionIssue> {
+  const addedAt = t.throws.filter((x) => x.event === 'add').map((x) => x.beat);
+  const removedAt = t.throws.filter((x) => x.event === 'remove').map((x) => x.beat);
   const fromName = from.normalized || from.input;
   const toName = to.normalized || to.input;
   const text =
-    found.beats.length === 0
-      ? `${fromName} -> ${toName}: no throws needed (same state ${from.state || handStateText(start)})`
-      : `${fromName} -> ${toName}: throw ${beatPieces(found.beats, true).join(' ')}, then ${toName}` +
+    t.beats === 0
+      ? `${fromName} -> ${toName}: no throws needed (same state ${t.sameState})`
+      : `${fromName} -> ${toName}: throw ${t.throwText}, then ${toName}` +
         notes(addedAt.length > 0, removedAt.length > 0);
   return {
     ok: true,
@@ -367,17 +363,17 @@ function handTransition(
       toBalls: to.balls,
       fromState: from.state,
       toState: to.state,
-      throws,
-      values: throws.map((t) => t.value),
+      throws: t.throws,
+      values: t.throws.map((x) => x.value),
       addedAt,
       removedAt,
       text,
-      kind: 'sync',
-      startParity,
-      beats: found.beats.length,
-      hands,
-      syncBeats: found.beats.filter((b) => b.sync).map((b) => b.beat),
-      notation: beatPieces(found.beats, false).join(''),
+      kind: t.kind,
+      startParity: t.startParity,
+      beats: t.beats,
+      hands: t.hands,
+      syncBeats: t.syncBeats,
+      notation: t.notation,
     },
   };
 }
