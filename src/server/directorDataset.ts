@@ -5,8 +5,8 @@
 //   npx tsx src/server/directorDataset.ts --out-catch FILE [--out-throw FILE] [--patterns N] ...
 // Format (cascade-labels-dataset/1): one JSON header line, then little-endian float32 arrays,
 // each rows × width: obs, reference_action.
-import { writeFileSync } from 'node:fs';
 import { parseArgs, UsageError } from '../cli/args';
+import { writeDatasetFile } from './datasetFile';
 import { loadLearnedPolicies } from '../cli/commands/juggle';
 import { createJugglerSession } from '../control/index';
 import type { Policy, PolicyRole } from '../control/policy';
@@ -69,8 +69,7 @@ function writeLabels(
     ...extra,
   };
   const floats = Float32Array.from([...store.obs, ...store.labels]);
-  const head = Buffer.from(JSON.stringify(header) + '\n', 'utf8');
-  writeFileSync(path, Buffer.concat([head, Buffer.from(floats.buffer)]));
+  writeDatasetFile(path, header, floats);
   process.stderr.write(`${path}: ${JSON.stringify(header)}\n`);
 }
 

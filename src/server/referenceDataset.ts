@@ -3,8 +3,8 @@
 //   npx tsx src/server/referenceDataset.ts --env catch --episodes 3000 --seed 100 --noise 0.1 --out FILE
 // Format: one JSON header line, then little-endian float32 arrays, each transitions × width:
 // obs, action (executed), reward, next_obs, terminated, truncated, reference_action (the label).
-import { writeFileSync } from 'node:fs';
 import { parseArgs, UsageError } from '../cli/args';
+import { writeDatasetFile } from './datasetFile';
 import { createEnv, type EnvName } from '../env';
 import { createReferencePolicies } from '../control/reference';
 
@@ -120,8 +120,7 @@ function main(argv: string[]): number {
     ...cols.truncated,
     ...cols.refAction,
   ]);
-  const head = Buffer.from(JSON.stringify(header) + '\n', 'utf8');
-  writeFileSync(flags.out, Buffer.concat([head, Buffer.from(floats.buffer)]));
+  writeDatasetFile(flags.out as string, header, floats);
   process.stderr.write(`${JSON.stringify(header)}\n`);
   return 0;
 }

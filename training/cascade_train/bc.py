@@ -18,13 +18,18 @@ import numpy as np
 import torch as th
 
 
-def load_dataset(path: Path) -> dict[str, np.ndarray]:
-    """Reads the dataset: a JSON header line, then raw little-endian float32 arrays in its order."""
+def read_header_and_floats(path: Path) -> tuple[dict, np.ndarray]:
+    """The dataset files' layout (referenceDataset.ts, directorDataset.ts): a JSON header line,
+    then raw little-endian float32 arrays."""
     raw = Path(path).read_bytes()
     newline = raw.index(b"\n")
-    header = json.loads(raw[:newline].decode("utf8"))
+    return json.loads(raw[:newline].decode("utf8")), np.frombuffer(raw, dtype="<f4", offset=newline + 1)
+
+
+def load_dataset(path: Path) -> dict[str, np.ndarray]:
+    """Reads a reference dataset: its arrays in the header's order."""
+    header, floats = read_header_and_floats(path)
     n, d, a = header["transitions"], header["obsSize"], header["actionSize"]
-    floats = np.frombuffer(raw, dtype="<f4", offset=newline + 1)
     widths = {"obs": d, "action": a, "reward": 1, "next_obs": d, "terminated": 1, "truncated": 1, "reference_action": a}
     want = n * sum(widths.values())
     if floats.size != want:

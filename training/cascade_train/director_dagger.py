@@ -26,7 +26,7 @@ import numpy as np
 import torch as th
 
 from .algorithms import ALGORITHMS
-from .bc import dagger, fit_actor, load_dataset
+from .bc import dagger, fit_actor, load_dataset, read_header_and_floats
 from .export import export_model, machine_description
 from .paths import POLICIES_DIR
 from .spec import committed_entry
@@ -36,13 +36,10 @@ LABELS_FORMAT = "cascade-labels-dataset/1"
 
 def load_labels(path: Path) -> tuple[np.ndarray, np.ndarray, dict]:
     """Reads a labels dataset: a JSON header line, then float32 obs and reference_action arrays."""
-    raw = Path(path).read_bytes()
-    newline = raw.index(b"\n")
-    header = json.loads(raw[:newline].decode("utf8"))
+    header, floats = read_header_and_floats(path)
     if header.get("format") != LABELS_FORMAT:
         raise ValueError(f"{path}: format {header.get('format')!r}, expected {LABELS_FORMAT!r}")
     n, d, a = header["rows"], header["obsSize"], header["actionSize"]
-    floats = np.frombuffer(raw, dtype="<f4", offset=newline + 1)
     if floats.size != n * (d + a):
         raise ValueError(f"{path}: {floats.size} floats after the header, expected {n * (d + a)} for {n} rows")
     return floats[: n * d].reshape(n, d).copy(), floats[n * d :].reshape(n, a).copy(), header
