@@ -18,8 +18,12 @@ import {
   type StepReply,
 } from './protocol';
 
-/** Path of the server entry point, next to this file. */
+/** Path of the server's TypeScript entry point, next to this file (runs under tsx). */
 export const ENV_SERVER_ENTRY = fileURLToPath(new URL('./envServer.ts', import.meta.url));
+/** What clients start: the launcher that bundles the entry point and runs it (faster steps). */
+export const ENV_SERVER_LAUNCHER = fileURLToPath(
+  new URL('../../scripts/env-server.mjs', import.meta.url),
+);
 
 export interface EnvServerOptions {
   env: string;
@@ -72,9 +76,7 @@ export class EnvServerClient {
   /** Starts a server and reads its spec. */
   static async start(options: EnvServerOptions): Promise<EnvServerClient> {
     const args = [
-      '--import',
-      'tsx',
-      ENV_SERVER_ENTRY,
+      ENV_SERVER_LAUNCHER,
       '--env',
       options.env,
       '--envs',

@@ -16,8 +16,10 @@ import {
   CTRL_STRIDE,
   CTRL_TEXT_LENGTH,
   STATUS_ERROR,
+  SPIN_MS,
   STATUS_OK,
   TEXT_BYTES_PER_WORKER,
+  waitWhileEqual,
   type WorkerSetup,
 } from './shardedEnvBatch';
 
@@ -51,7 +53,7 @@ async function main(setup: WorkerSetup): Promise<void> {
   };
   parentPort!.postMessage({ ready: true });
   for (;;) {
-    Atomics.wait(ctrl, base + CTRL_CMD, CMD_IDLE);
+    waitWhileEqual(ctrl, base + CTRL_CMD, CMD_IDLE, SPIN_MS, Infinity);
     const cmd = Atomics.load(ctrl, base + CTRL_CMD);
     if (cmd === CMD_CLOSE) return;
     try {

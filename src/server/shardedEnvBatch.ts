@@ -20,9 +20,44 @@ export const STATUS_OK = 0;
 export const STATUS_ERROR = 1;
 /** Bytes of JSON (infos or an error message) a worker can hand back per request. */
 export const TEXT_BYTES_PER_WORKER = 1 << 20;
-const WORKER_URL = new URL('./envWorker.ts', import.meta.url).href;
+/** Set (by esbuild's define) when this runs as the bundle of scripts/env-server.mjs. */
+declare const __CASCADE_BUNDLED__: boolean | undefined;
+const BUNDLED = typeof __CASCADE_BUNDLED__ !== 'undefined' && __CASCADE_BUNDLED__;
+/** The worker's code: the bundle beside this one, or the TypeScript source under tsx. */
+const WORKER_URL = new URL(BUNDLED ? './envWorker.mjs' : './envWorker.ts', import.meta.url).href;
 /** A worker that has not answered after this long is reported, not waited on forever. */
 const WORKER_TIMEOUT_MS = 60_000;
+/**
+ * How long a waiting thread polls before it blocks. A blocked thread here takes 130-190 µs to
+ * wake (measured: the VM's idle vCPU is halted), which is as long as a shard's step of ~8 envs.
+ * The main thread polls for its workers' answers; a worker polls for its next command, so a
+ * client that steps at once finds it awake. Docs: env-server.md, "Threads".
+ */
+export const SPIN_MS = 1;
+
+/**
+ * Waits while `ctrl[index] === value`: polls for up to `spinMs`, then blocks on Atomics.wait for
+ * the rest of `timeoutMs`. Returns false if the value did not change in time.
+ */
+export function waitWhileEqual(
+  ctrl: Int32Array,
+  index: number,
+  value: number,
+  spinMs: number,
+  timeoutMs: number,
+): boolean {
+  if (Atomics.load(ctrl, index) !== value) return true;
+  const start = performance.now();
+  let now = start;
+  while (now - start < spinMs) {
+    for (let k = 0; k < 64; k++) if (Atomics.load(ctrl, index) !== value) return true;
+    now = performance.now();
+  }
+  const left = Math.max(0, timeoutMs - (now - start));
+  return (
+    Atomics.wait(ctrl, index, value, left) !== 'timed-out' || Atomics.load(ctrl, index) !== value
+  );
+}
 
 /** What each worker gets at start (all buffers shared). */
 export interface WorkerSetup {
@@ -109,8 +144,11 @@ export class ShardedEnvBatch implements EnvBatch {
     const ready: Promise<void>[] = [];
     for (let s = 1; s < w; s++) {
       const [lo, hi] = shardRange(n, w, s);
-      // The worker is TypeScript: register tsx's loader in it first (workers do not inherit it).
-      const bootstrap = `import('tsx/esm/api').then((api) => { api.register(); return import(${JSON.stringify(WORKER_URL)}); })`;
+      // Unbundled, the worker is TypeScript: register tsx's loader in it first (workers do not
+      // inherit it).
+      const bootstrap = BUNDLED
+        ? `import(${JSON.stringify(WORKER_URL)})`
+        : `import('tsx/esm/api').then((api) => { api.register(); return import(${JSON.stringify(WORKER_URL)}); })`;
       const worker = new Worker(bootstrap, {
         eval: true,
         workerData: { ...setup, lo, hi, slot: s } satisfies WorkerSetup,
@@ -152,7 +190,7 @@ export class ShardedEnvBatch implements EnvBatch {
     const errors: string[] = [];
     for (let s = 1; s <= this.workers.length; s++) {
       const base = s * CTRL_STRIDE;
-      if (Atomics.wait(this.ctrl, base + CTRL_DONE, 0, WORKER_TIMEOUT_MS) === 'timed-out')
+      if (!waitWhileEqual(this.ctrl, base + CTRL_DONE, 0, SPIN_MS, WORKER_TIMEOUT_MS))
         throw new Error(`env worker ${s} did not answer within ${WORKER_TIMEOUT_MS} ms`);
       const length = Atomics.load(this.ctrl, base + CTRL_TEXT_LENGTH);
       const start = s * TEXT_BYTES_PER_WORKER;

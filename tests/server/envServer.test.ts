@@ -4,6 +4,7 @@ import { spawnSync } from 'node:child_process';
 import { afterEach, describe, expect, it } from 'vitest';
 import {
   ENV_SERVER_ENTRY,
+  ENV_SERVER_LAUNCHER,
   EnvServerClient,
   EnvServerDied,
   EnvServerError,
@@ -19,7 +20,8 @@ import {
   PROTOCOL_VERSION,
 } from '../../src/server/protocol';
 import { createReferencePolicies } from '../../src/control/reference';
-import { currentEnvSpec } from '../../src/env';
+import { createEnv, currentEnvSpec } from '../../src/env';
+import { LocalEnvBatch } from '../../src/server/envBatch';
 
 const clients: EnvServerClient[] = [];
 async function start(numEnvs: number, seed = 0): Promise<EnvServerClient> {
@@ -139,15 +141,14 @@ describe('env server', () => {
     await expect(waiting).rejects.toThrow(/env server exited \(signal SIGKILL\)/);
   });
 
-  it('exits when its stdin closes', () => {
-    const r = spawnSync(
-      process.execPath,
-      ['--import', 'tsx', ENV_SERVER_ENTRY, '--env', 'test-reach'],
-      {
-        input: Buffer.alloc(0),
-        timeout: 30_000,
-      },
-    );
+  it.each([
+    ['the bundling launcher', [ENV_SERVER_LAUNCHER]],
+    ['the TypeScript entry under tsx', ['--import', 'tsx', ENV_SERVER_ENTRY]],
+  ])('exits when its stdin closes (%s)', (_what, entry) => {
+    const r = spawnSync(process.execPath, [...entry, '--env', 'test-reach'], {
+      input: Buffer.alloc(0),
+      timeout: 30_000,
+    });
     expect(r.status).toBe(0);
     expect(r.stdout.length).toBe(0);
   });
@@ -158,7 +159,7 @@ describe('env server', () => {
     [['--env', 'test-reach', '--config', '{x'], /--config is not valid JSON/],
     [[], /--env is required/],
   ])('rejects bad arguments %j with a message and exit 2', (args, message) => {
-    const r = spawnSync(process.execPath, ['--import', 'tsx', ENV_SERVER_ENTRY, ...args], {
+    const r = spawnSync(process.execPath, [ENV_SERVER_LAUNCHER, ...args], {
       input: Buffer.alloc(0),
       timeout: 30_000,
     });
@@ -194,6 +195,36 @@ describe('env server', () => {
     await expect(c.request(encodeFrame(OP_REFERENCE, body))).rejects.toThrow(
       /env "test-reach" has no reference controller/,
     );
+  });
+
+  it('steps (bundled) exactly like the same envs in this process', async () => {
+    const n = 4;
+    const server = await EnvServerClient.start({ env: 'throw', numEnvs: n, seed: 21 });
+    clients.push(server);
+    const local = new LocalEnvBatch(
+      Array.from({ length: n }, (_, i) => createEnv('throw', { seed: 21 + i })),
+    );
+    const d = local.obsSize;
+    const b = {
+      actions: new Float32Array(n * local.actionSize),
+      obs: new Float32Array(n * d),
+      rewards: new Float32Array(n),
+      flags: new Uint8Array(n),
+      finalObs: new Float32Array(n * d),
+    };
+    local.reset(new Float64Array(n).fill(NaN), b.obs);
+    expect(Array.from((await server.reset()).obs)).toEqual(Array.from(b.obs));
+    let ended = 0;
+    for (let t = 0; t < 150; t++) {
+      b.actions = Float32Array.from({ length: n * 3 }, (_, k) => Math.cos(0.21 * t + 1.3 * k));
+      const r = await server.step(b.actions);
+      const info = local.step(b);
+      expect(Array.from(r.obs)).toEqual(Array.from(b.obs));
+      expect(Array.from(r.rewards)).toEqual(Array.from(b.rewards));
+      expect(r.finalInfo).toEqual(JSON.parse(JSON.stringify(info)));
+      ended += Object.keys(info).length;
+    }
+    expect(ended).toBeGreaterThan(4);
   });
 
   it('gives the same results with the envs split over worker threads', async () => {

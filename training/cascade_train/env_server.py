@@ -1,6 +1,6 @@
 """Python client of the Node env server (protocol: docs/env-server.md, src/server/protocol.ts).
 
-Starts `node --import tsx src/server/envServer.ts` as a child process, exchanges binary frames over
+Starts `node scripts/env-server.mjs` (the bundled src/server/envServer.ts) as a child process, exchanges binary frames over
 its stdin/stdout, and raises EnvServerDied with the exit status and stderr tail the moment the
 process is gone.
 """
@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from .paths import ENV_SERVER_ENTRY, REPO_ROOT
+from .paths import ENV_SERVER_LAUNCHER, REPO_ROOT
 
 PROTOCOL_VERSION = 1
 OP_SPEC, OP_RESET, OP_STEP, OP_CLOSE, OP_REFERENCE, OP_ERROR = 1, 2, 3, 4, 5, 0xEE
@@ -60,9 +60,7 @@ class EnvServer:
         self.num_envs = num_envs
         args = [
             node_executable(),
-            "--import",
-            "tsx",
-            str(ENV_SERVER_ENTRY),
+            str(ENV_SERVER_LAUNCHER),
             "--env",
             env,
             "--envs",

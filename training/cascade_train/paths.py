@@ -8,3 +8,5 @@ ENV_SPEC_PATH = POLICIES_DIR / "env-spec.json"
 DOCS_DIR = REPO_ROOT / "docs"
 RUNS_DIR = REPO_ROOT / "training" / "runs"
 ENV_SERVER_ENTRY = REPO_ROOT / "src" / "server" / "envServer.ts"
+# What the client starts: bundles ENV_SERVER_ENTRY with esbuild and runs it (a cheaper env step).
+ENV_SERVER_LAUNCHER = REPO_ROOT / "scripts" / "env-server.mjs"

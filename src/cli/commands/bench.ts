@@ -4,6 +4,7 @@ import { parseArgs, printJsonLine } from '../args';
 import { createJugglerSession } from '../../control/index';
 import type { Policy } from '../../control/policy';
 import { readCpuTimes, stealPercent } from '../cpuSteal';
+import { measureThreadWakeMicros } from '../wakeLatency';
 import { loadLearnedPolicies, loadReferencePolicies, type PolicyPair } from './juggle';
 
 const USAGE = `usage: npm run -s cli -- bench [--json] [--quick] [--controller learned|reference]
@@ -17,6 +18,8 @@ Measures (medians):
   realtimeFactor   simulated seconds per wall second of the full loop (10000 / stepMicros)
   stepMicrosP10    the fastest tenth of the loop's windows: nearer the loop's own cost when the
                    machine is shared (cpuStealPercent: CPU time the VM's host took meanwhile)
+  threadWakeMicros how long a sleeping thread takes to wake here (median; the host's state:
+                   ~70 µs quiet, ~190 µs busy, with no steal counted)
 plus the notation benchmark and the env server's envServerStepsPerSecond (64 envs a message).
   --controller C   policies for the loop: learned (default when policies/ has them) or reference
   --quick          fewer repetitions (a smoke run)
@@ -164,6 +167,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stderr.write(`cascade bench: ${loaded.message}\n`);
     return 1;
   }
+  const threadWakeMicros = await measureThreadWakeMicros(quick ? 50 : 200);
   const loop = await benchLoop(loaded.policies, quick ? 5 : 21, quick ? 100 : 300);
 
   const physics = await optional(
@@ -190,6 +194,7 @@ export async function run(argv: string[]): Promise<number> {
 
   const result = {
     ...loop,
+    threadWakeMicros,
     controller,
     physicsBench: physics,
     notation,
@@ -203,7 +208,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stderr.write(
       [
         `full loop (pattern 7, ${loop.loopBalls} balls in play, ${controller} controller): ${f(loop.stepMicros)} µs/step, ${f(loop.realtimeFactor)}x real time`,
-        `  policy query ${f(loop.policyMicros)} µs, physics ${f(loop.physicsMicros)} µs per step; fastest tenth of windows ${f(loop.stepMicrosP10)} µs/step; CPU stolen by the host meanwhile ${loop.cpuStealPercent === null ? 'unknown' : f(loop.cpuStealPercent) + ' %'}`,
+        `  policy query ${f(loop.policyMicros)} µs, physics ${f(loop.physicsMicros)} µs per step; fastest tenth of windows ${f(loop.stepMicrosP10)} µs/step; CPU stolen by the host meanwhile ${loop.cpuStealPercent === null ? 'unknown' : f(loop.cpuStealPercent) + ' %'}; a sleeping thread wakes in ${f(threadWakeMicros)} µs`,
         `physicsBench: ${JSON.stringify(physics)}`,
         `notation: ${JSON.stringify(notation)}`,
         `envServerStepsPerSecond: ${server?.envServerStepsPerSecond ?? 'null'}`,
