@@ -6,7 +6,8 @@
  * Throw: at the release point solve IK, map the wanted velocity to joint speeds q̇_r (damped
  * pseudo-inverse, the weak wrist weighted down), and run a constant-acceleration stroke in joint
  * space ending at (q_r, q̇_r) when the time left reaches 0; before the stroke, wait at its start
- * (the scoop: the hand dips after the catch and swings up through the release point).
+ * (the scoop: the hand dips after the catch and swings up through the release point). During
+ * the stroke a cubic re-planned each step from the observed joint state is blended in (below).
  * Targets lead the servo: the wanted joint speed over the next step is the plan's own speed plus
  * a position loop, v = (q_des(t+dt) − q_des(t))/dt + k·(q_des(t) − q), and the target that makes
  * the servo (speed = rate·(θ̄ − q), rate = kp/kv) run at v is θ̄ = q + v / rate.
@@ -46,6 +47,15 @@ export interface ReferenceParams {
   finalVelocityTargeting: boolean;
   /** Fraction of the sub-step speed decay that the release step compensates (measured best). */
   finalDecayCompensation: number;
+  /**
+   * Weight of the re-planned stroke (0 = the fixed plan only). Once the stroke has begun, each
+   * step also plans a cubic from the observed joint state (q, q̇) to the release state (q_r, q̇_r)
+   * over the time left, and the commanded speed blends the two: a late catch, or an arm off its
+   * plan, is steered onto the release state instead of chasing a plan that began before it.
+   */
+  strokeReplanWeight: number;
+  /** The re-planned cubic ends this many control steps after the time left runs out. */
+  strokeReplanLeadSteps: number;
 }
 
 export function defaultReferenceParams(): ReferenceParams {
@@ -60,6 +70,9 @@ export function defaultReferenceParams(): ReferenceParams {
     chaseAheadS: 0.03,
     finalVelocityTargeting: true,
     finalDecayCompensation: 0.7,
+    // Tuned on seed 555 (1500 episodes): mean relative velocity error 0.0268 -> 0.0211.
+    strokeReplanWeight: 0.7,
+    strokeReplanLeadSteps: 0.15,
   };
 }
 
@@ -196,11 +209,36 @@ export class ReferenceController {
       this.qDes[k] = start + 0.5 * acc * s0 * s0;
       this.qdDes[k] = (0.5 * acc * (s1 * s1 - s0 * s0)) / dt;
     }
+    if (this.params.strokeReplanWeight > 0 && timeLeft < T)
+      this.blendReplannedStroke(obs, off, timeLeft);
     if (timeLeft <= dt * 1.5 && this.params.finalVelocityTargeting) {
       this.finalStepAction(obs, off, wvx, wvy, out, outOff);
       return;
     }
     this.writeAction(obs, off, out, outOff);
+  }
+
+  /**
+   * Blends qDes/qdDes with a cubic from the observed (q, q̇) to (q_r, q̇_r) over the time left
+   * (+ strokeReplanLeadSteps·dt): its mean speed over the next step, and its start, which is q.
+   */
+  private blendReplannedStroke(obs: ArrayLike<number>, off: number, timeLeft: number): void {
+    const dt = this.def.controlDtS;
+    const w = this.params.strokeReplanWeight;
+    const tau = timeLeft + this.params.strokeReplanLeadSteps * dt;
+    const t1 = Math.min(dt, tau);
+    for (let k = 0; k < JOINT_COUNT; k++) {
+      const q = obs[off + 8 + k];
+      const v = obs[off + 11 + k];
+      const vr = this.qdRel[k];
+      const dq = this.qRel[k] - q;
+      // q(t) = q + v·t + c2·t² + c3·t³ with q(τ) = q_r, q̇(τ) = q̇_r.
+      const c2 = (3 * dq - (2 * v + vr) * tau) / (tau * tau);
+      const c3 = (-2 * dq + (v + vr) * tau) / (tau * tau * tau);
+      const meanSpeed = v + c2 * t1 + c3 * t1 * t1;
+      this.qdDes[k] = (1 - w) * this.qdDes[k] + w * meanSpeed;
+      this.qDes[k] = (1 - w) * this.qDes[k] + w * q;
+    }
   }
 
   /**
