@@ -39,6 +39,14 @@ export interface TaskDistribution {
    * catching line, where the reference catches end (measured 5-95%: −0.11…+0.10 m).
    */
   catchEndSpreadM: number;
+  /**
+   * Throw env: share of throws of value >= 3 made soon after catching a 1 (it arrives late in the
+   * beat), with only `shortDwellS` left: in the juggler a 7 or 9 after a 1 has 0.12-0.20 s
+   * (measured on 711 and 9111), below the ordinary dwell's range.
+   */
+  shortDwellFraction: number;
+  /** Throw env: the time left of those throws, s. */
+  shortDwellS: [number, number];
 }
 
 /** Values 1 and 3-11, the higher ones rarer, as the director's patterns use them. */
@@ -60,6 +68,8 @@ export function defaultTaskDistribution(): TaskDistribution {
     dwellLeftFraction: [0.6, 1.05],
     startPositionNoiseM: 0.05,
     catchEndSpreadM: 0.11,
+    shortDwellFraction: 0.15,
+    shortDwellS: [0.1, 0.2],
   };
 }
 
@@ -87,6 +97,9 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   range('dwellRatio', t.dwellRatio, 0);
   range('leadTimeS', t.leadTimeS, 0.02);
   range('dwellLeftFraction', t.dwellLeftFraction, 0.05);
+  range('shortDwellS', t.shortDwellS, 0.02);
+  if (!(t.shortDwellFraction >= 0 && t.shortDwellFraction <= 1))
+    out.push(`task.shortDwellFraction must be in [0, 1], got ${t.shortDwellFraction}`);
   return out;
 }
 
@@ -270,9 +283,11 @@ export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
   );
   const dwell = rhythm.handPeriodS * rhythm.dwellRatio;
   const f = uniform(rng, t.dwellLeftFraction[0], t.dwellLeftFraction[1]);
+  const afterOne = rhythm.value >= 3 && rng() < t.shortDwellFraction;
+  const left = afterOne ? uniform(rng, t.shortDwellS[0], t.shortDwellS[1]) : dwell * f;
   const timeLeftS = Math.max(
     2 * def.controlDtS,
-    Math.round((dwell * f) / def.controlDtS) * def.controlDtS,
+    Math.round(left / def.controlDtS) * def.controlDtS,
   );
   // Post-catch arm: palm on the catching line near the catch point, pushed down by the ball it
   // just caught (or still at rest after a soft catch).
