@@ -30,6 +30,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--dagger", type=int, default=0, help="DAgger rounds after cloning (needs --bc)")
     t.add_argument("--dagger-episodes", type=int, default=600)
     t.add_argument("--dagger-epochs", type=int, default=6)
+    t.add_argument("--bc-release-weight", type=float, default=1.0, help="throw: weight of the release step in the imitation loss")
     t.add_argument("--config", default="{}", help="env config JSON object")
     t.add_argument("--noise-start", type=float, default=None, help="exploration σ at the start")
     t.add_argument("--noise-end", type=float, default=None, help="exploration σ after the decay")
@@ -90,6 +91,7 @@ def main(argv: list[str] | None = None) -> int:
                     dagger_rounds=args.dagger,
                     dagger_episodes=args.dagger_episodes,
                     dagger_epochs=args.dagger_epochs,
+                    bc_release_weight=args.bc_release_weight,
                     env_config=config,
                     hp_overrides={
                         "noise_start": args.noise_start,

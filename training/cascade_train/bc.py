@@ -42,10 +42,30 @@ def load_dataset(path: Path) -> dict[str, np.ndarray]:
     return out
 
 
-def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: float, seed: int, batch_size: int = 256) -> float:
-    """Mean-squared-error regression of the actor on (obs, label); returns held-out MSE."""
+# The throw's release step: the reference aims the joint speeds straight at the wanted velocity
+# when time left <= 1.5 control steps (reference.ts, finalStepAction). Index 14 is time_left.
+THROW_TIME_LEFT_INDEX = 14
+RELEASE_STEP_TIME_LEFT_S = 0.015
+
+
+def sample_weights(task: str, obs: np.ndarray, release_weight: float) -> np.ndarray | None:
+    """Per-row weights of the imitation loss: `release_weight` on the throw's release step.
+
+    That one step sets the release velocity, so its action must be far more precise than the
+    stroke's, yet it is ~1 row in 20 (measured: a clone with the reference acting on that step
+    alone throws as well as the reference: docs/RESULTS.md, "Training")."""
+    if task != "throw" or release_weight == 1.0:
+        return None
+    return np.where(obs[:, THROW_TIME_LEFT_INDEX] <= RELEASE_STEP_TIME_LEFT_S, release_weight, 1.0).astype(np.float32)
+
+
+def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: float, seed: int, batch_size: int = 256,
+              weights: np.ndarray | None = None) -> float:
+    """(Weighted) mean-squared-error regression of the actor on (obs, label); returns the
+    held-out MSE, unweighted."""
     x = th.as_tensor(np.array(obs), dtype=th.float32)
     y = th.as_tensor(np.clip(labels, -1, 1), dtype=th.float32)
+    w = None if weights is None else th.as_tensor(np.asarray(weights, dtype=np.float32))
     n = x.shape[0]
     gen = th.Generator().manual_seed(seed)
     optimizer = th.optim.Adam(actor.parameters(), lr=lr)
@@ -56,7 +76,8 @@ def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: fl
         order = train_idx[th.randperm(train_idx.numel(), generator=gen)]
         for start in range(0, order.numel(), batch_size):
             idx = order[start : start + batch_size]
-            loss = th.mean((actor(x[idx]) - y[idx]) ** 2)
+            err = (actor(x[idx]) - y[idx]) ** 2
+            loss = th.mean(err) if w is None else th.sum(w[idx, None] * err) / (th.sum(w[idx]) * err.shape[1])
             optimizer.zero_grad()
             loss.backward()
             optimizer.step()
@@ -64,7 +85,8 @@ def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: fl
         return float(th.mean((actor(x[val_idx]) - y[val_idx]) ** 2))
 
 
-def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int, episodes: int, epochs: int, seed: int) -> list[dict]:
+def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int, episodes: int, epochs: int, seed: int,
+           release_weight: float = 1.0) -> list[dict]:
     """DAgger (Ross et al. 2011): run the cloned actor, label the states it visits with the
     reference's actions (env server `reference` op), add them to the data, refit; `rounds` times.
     Returns per round the actor's own success on the episodes it ran and the data size."""
@@ -94,7 +116,8 @@ def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int
             labels = np.concatenate([labels, server.reference(new_obs)])
             # Smaller steps each round: later rounds polish what the earlier ones learned.
             lr = max(1e-4, 5e-4 * 0.6**r)
-            mse = fit_actor(model.actor, obs, labels, epochs=epochs, lr=lr, seed=seed + r + 1)
+            mse = fit_actor(model.actor, obs, labels, epochs=epochs, lr=lr, seed=seed + r + 1,
+                            weights=sample_weights(task, obs, release_weight))
             out.append({
                 "round": r + 1,
                 "actorSuccessRate": round(float(np.mean(successes)), 4) if successes else None,
@@ -109,17 +132,20 @@ def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int
     return out
 
 
-def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: str, dagger_rounds: int = 0, dagger_episodes: int = 600, dagger_epochs: int = 6, prefill: bool = True) -> dict:
+def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: str, dagger_rounds: int = 0, dagger_episodes: int = 600, dagger_epochs: int = 6, prefill: bool = True,
+                    release_weight: float = 1.0) -> dict:
     """Fits model.actor to the reference actions (then DAgger rounds); fills the replay buffer
     (unless `prefill` is false). With epochs 0 and no DAgger the actor is left as it is."""
     started = time.monotonic()
     data = load_dataset(dataset_path)
     n = data["obs"].shape[0]
     # The label is the reference's clean action; "action" is what was executed (noise included).
-    val_mse = fit_actor(model.actor, data["obs"], data["reference_action"], epochs=epochs, lr=1e-3, seed=seed)
+    val_mse = fit_actor(model.actor, data["obs"], data["reference_action"], epochs=epochs, lr=1e-3, seed=seed,
+                        weights=sample_weights(task, data["obs"], release_weight))
     rounds = []
     if dagger_rounds > 0:
-        rounds = dagger(model, task, data["obs"], data["reference_action"], rounds=dagger_rounds, episodes=dagger_episodes, epochs=dagger_epochs, seed=seed)
+        rounds = dagger(model, task, data["obs"], data["reference_action"], rounds=dagger_rounds, episodes=dagger_episodes, epochs=dagger_epochs, seed=seed,
+                        release_weight=release_weight)
     model.actor_target.load_state_dict(model.actor.state_dict())
 
     # The reference transitions go into the replay buffer, num_envs at a time (its row shape).
@@ -146,6 +172,7 @@ def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: 
         "transitions": int(n),
         "episodes": int(data["header"].get("episodes", 0)),
         "epochs": epochs,
+        **({"releaseStepWeight": release_weight} if task == "throw" and release_weight != 1.0 else {}),
         "heldOutActionMse": round(val_mse, 6),
         "dagger": rounds,
         "replayPrefill": added,

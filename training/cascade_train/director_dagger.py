@@ -26,7 +26,7 @@ import numpy as np
 import torch as th
 
 from .algorithms import ALGORITHMS
-from .bc import dagger, fit_actor, load_dataset, read_header_and_floats
+from .bc import dagger, fit_actor, load_dataset, read_header_and_floats, sample_weights
 from .export import export_model, machine_description
 from .paths import POLICIES_DIR
 from .spec import committed_entry
@@ -45,6 +45,15 @@ def load_labels(path: Path) -> tuple[np.ndarray, np.ndarray, dict]:
     return floats[: n * d].reshape(n, d).copy(), floats[n * d :].reshape(n, a).copy(), header
 
 
+DIRECTOR_PHRASE = "DAgger on the director's own juggling (learned policies in the loop, reference labels)"
+
+
+def director_algorithm(base: str, rounds: int) -> str:
+    """The base algorithm's text with "then N round(s) of DAgger on the director's juggling"."""
+    head = base.split("; then ")[0] if DIRECTOR_PHRASE in base else base
+    return f"{head}; then {rounds} round{'s' if rounds > 1 else ''} of {DIRECTOR_PHRASE}"
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m cascade_train.director_dagger", description=__doc__.split("\n\n")[0])
     p.add_argument("role", choices=["catch", "throw"])
@@ -57,6 +66,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dagger-episodes", type=int, default=400)
     p.add_argument("--dagger-epochs", type=int, default=3)
     p.add_argument("--seed", type=int, default=5)
+    p.add_argument("--release-weight", type=float, default=1.0, help="throw: weight of the release step in the loss (bc.sample_weights)")
     p.add_argument("--out-run", type=Path, required=True)
     p.add_argument("--export-dir", type=Path, default=POLICIES_DIR)
     p.add_argument("--base-metadata", type=Path, default=None, help="metadata of the policy being refitted (default policies/<role>.json)")
@@ -82,9 +92,11 @@ def main(argv: list[str] | None = None) -> int:
         director_headers.append({k: h[k] for k in ("rows", "patterns", "period", "seed", "sustained", "drops", "wallSeconds", "command") if k in h})
     obs_all, labels_all = np.concatenate(obs), np.concatenate(labels)
     print(f"director_dagger: {ref['obs'].shape[0]} reference rows + {obs_all.shape[0] - ref['obs'].shape[0]} director rows", flush=True)
-    mse = fit_actor(model.actor, obs_all, labels_all, epochs=args.epochs, lr=args.lr, seed=args.seed)
+    mse = fit_actor(model.actor, obs_all, labels_all, epochs=args.epochs, lr=args.lr, seed=args.seed,
+                    weights=sample_weights(args.role, obs_all, args.release_weight))
     print(f"director_dagger: fitted, held-out action MSE {mse:.6f}", flush=True)
-    rounds = dagger(model, args.role, obs_all, labels_all, rounds=args.dagger, episodes=args.dagger_episodes, epochs=args.dagger_epochs, seed=args.seed) if args.dagger > 0 else []
+    rounds = dagger(model, args.role, obs_all, labels_all, rounds=args.dagger, episodes=args.dagger_episodes, epochs=args.dagger_epochs, seed=args.seed,
+                    release_weight=args.release_weight) if args.dagger > 0 else []
     model.actor_target.load_state_dict(model.actor.state_dict())
     seconds = round(time.time() - started, 1)
 
@@ -101,6 +113,7 @@ def main(argv: list[str] | None = None) -> int:
         "epochs": args.epochs,
         "learningRate": args.lr,
         "heldOutActionMse": round(mse, 6),
+        **({"releaseStepWeight": args.release_weight} if args.release_weight != 1.0 else {}),
         "dagger": rounds,
         "seconds": seconds,
         "collectSeconds": collect_seconds,
@@ -111,12 +124,16 @@ def main(argv: list[str] | None = None) -> int:
     previous = base_meta.get("directorDagger") or []
     meta = {
         **{k: base_meta[k] for k in keep if k in base_meta},
-        "algorithm": base_meta["algorithm"] + "; then DAgger on the director's own juggling (learned policies in the loop, reference labels)",
+        "algorithm": director_algorithm(base_meta["algorithm"], len(previous) + 1),
         "exportedFrom": "director-dagger",
         "trainingSeconds": round(float(base_meta.get("trainingSeconds", 0.0)) + seconds + collect_seconds, 1),
         "directorDagger": list(previous) + [record],
         "machine": machine_description(),
-        "reproduce": base_meta["reproduce"] + " && " + " && ".join(h["command"] for h in director_headers) + " && " + command,
+        "reproduce": " && ".join(
+            [base_meta["reproduce"]]
+            + [h["command"] for h in director_headers if h["command"] not in base_meta["reproduce"]]
+            + [command]
+        ),
     }
     # The golden vectors come from states the policy really sees (export draws them from a replay
     # buffer; this refit has none, so it gets the rows it was fitted on).

@@ -184,6 +184,8 @@ def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict
         if args.get("dagger_rounds"):
             parts += ["--dagger", str(args["dagger_rounds"]), "--dagger-episodes", str(args["dagger_episodes"])]
             parts += ["--dagger-epochs", str(args["dagger_epochs"])]
+        if args.get("bc_release_weight", 1.0) != 1.0:
+            parts += ["--bc-release-weight", str(args["bc_release_weight"])]
     flags = {
         "noise_start": "--noise-start",
         "noise_end": "--noise-end",
@@ -238,7 +240,9 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
         model.load_replay_buffer(run_dir / "checkpoint" / "replay.pkl")
         bc = summary.get("behaviourCloning")
         if warmstart:
-            algorithm = "behaviour cloning + DAgger of the reference controller (no RL updates)"
+            weight = (bc or {}).get("releaseStepWeight")
+            weighted = f", the release step weighted ×{weight:g} in the loss" if weight else ""
+            algorithm = f"behaviour cloning + DAgger of the reference controller{weighted} (no RL updates)"
         elif algo == "td3bc":
             algorithm = f"TD3+BC fine-tuning (SB3 {stable_baselines3.__version__} TD3, BC term in the actor loss) of the behaviour cloning + DAgger warm start of the reference controller"
         elif bc:

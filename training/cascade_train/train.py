@@ -60,6 +60,8 @@ class TrainArgs:
     """episodes the actor runs per DAgger round"""
     dagger_epochs: int = 6
     """passes over the aggregated data per DAgger round"""
+    bc_release_weight: float = 1.0
+    """throw: weight of the release step's rows in the imitation loss (bc.sample_weights)"""
     hp_overrides: dict = field(default_factory=dict)
     """hyperparameters replacing config.py's (noise_start, noise_end, gradient_steps, ...)"""
     env_config: dict = field(default_factory=dict)
@@ -298,6 +300,7 @@ def train(args: TrainArgs) -> dict:
                     dagger_episodes=args.dagger_episodes,
                     dagger_epochs=args.dagger_epochs,
                     prefill=prefill,
+                    release_weight=args.bc_release_weight,
                 )
                 attach_bc_data(model, args, server)
                 state["behaviourCloning"] = bc

@@ -29,3 +29,13 @@ def test_refuses_a_wrong_format_or_size(tmp_path):
     write(path, {"format": LABELS_FORMAT, "role": "catch", "rows": 2, "obsSize": 2, "actionSize": 1}, [0, 0, 0])
     with pytest.raises(ValueError, match="expected 6"):
         load_labels(path)
+
+
+def test_director_algorithm_counts_rounds_instead_of_repeating_itself():
+    from cascade_train.director_dagger import director_algorithm
+
+    one = director_algorithm("behaviour cloning + DAgger of the reference controller (no RL updates)", 1)
+    two = director_algorithm(one, 2)
+    assert one.endswith("; then 1 round of DAgger on the director's own juggling (learned policies in the loop, reference labels)")
+    assert two.startswith("behaviour cloning + DAgger of the reference controller (no RL updates); then 2 rounds of")
+    assert two.count("director") == 1
