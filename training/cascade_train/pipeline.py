@@ -51,18 +51,25 @@ def rel(path: Path) -> str:
         return str(path)
 
 
+def clone_stages(role: str, o: str, run: str, export_dir: str, *, noise: str, seed: str, bc_epochs: str,
+                 dagger: str, dagger_epochs: str, extra: tuple[str, ...] = ()) -> list[Stage]:
+    """The reference's dataset, behaviour cloning + DAgger of it, and the export of that clone."""
+    data = f"{o}/data/{role}-ref.bin"
+    return [
+        Stage("reference dataset", ["npx", "tsx", "src/server/referenceDataset.ts", "--env", role, "--episodes", "3000",
+                                    "--seed", "100", "--noise", noise, "--out", data]),
+        Stage("behaviour cloning + DAgger", [PY, "-m", "cascade_train", "train", role, "--algo", "td3", "--steps", "16",
+                                             "--seed", seed, "--envs", "16", "--bc", data, "--bc-epochs", bc_epochs,
+                                             "--dagger", dagger, "--dagger-episodes", "400", "--dagger-epochs", dagger_epochs,
+                                             *extra, "--run-dir", run, "--no-export", "--no-progress"]),
+        Stage("export", [PY, "-m", "cascade_train", "export", run, "--warmstart", "--export-dir", export_dir]),
+    ]
+
+
 def throw_stages(out: Path) -> tuple[list[Stage], Path]:
     o = rel(out)
-    run = f"{o}/throw-bc"
-    stages = [
-        Stage("reference dataset", ["npx", "tsx", "src/server/referenceDataset.ts", "--env", "throw", "--episodes", "3000",
-                                    "--seed", "100", "--noise", "0.03", "--out", f"{o}/data/throw-ref.bin"]),
-        Stage("behaviour cloning + DAgger", [PY, "-m", "cascade_train", "train", "throw", "--algo", "td3", "--steps", "16",
-                                             "--seed", "2", "--envs", "16", "--bc", f"{o}/data/throw-ref.bin", "--bc-epochs", "30",
-                                             "--dagger", "5", "--dagger-episodes", "400", "--dagger-epochs", "8",
-                                             "--bc-release-weight", "20", "--run-dir", run, "--no-export", "--no-progress"]),
-        Stage("export", [PY, "-m", "cascade_train", "export", run, "--warmstart", "--export-dir", f"{o}/export"]),
-    ]
+    stages = clone_stages("throw", o, f"{o}/throw-bc", f"{o}/export", noise="0.03", seed="2", bc_epochs="30",
+                          dagger="5", dagger_epochs="8", extra=("--bc-release-weight", "20"))
     return stages, out / "export"
 
 
@@ -75,14 +82,8 @@ def catch_stages(out: Path, throw_dir: Path) -> tuple[list[Stage], Path]:
     director = lambda seed, policies, dest, *extra: [  # noqa: E731
         "npx", "tsx", "src/server/directorDataset.ts", "--out-catch", dest, "--patterns", "300", "--seconds", "10",
         "--seed", str(seed), "--policies", policies, *extra]
-    stages = [
-        Stage("reference dataset", ["npx", "tsx", "src/server/referenceDataset.ts", "--env", "catch", "--episodes", "3000",
-                                    "--seed", "100", "--noise", "0.1", "--out", f"{o}/data/catch-ref.bin"]),
-        Stage("behaviour cloning + DAgger", [PY, "-m", "cascade_train", "train", "catch", "--algo", "td3", "--steps", "16",
-                                             "--seed", "1", "--envs", "16", "--bc", f"{o}/data/catch-ref.bin", "--bc-epochs", "15",
-                                             "--dagger", "3", "--dagger-episodes", "400", "--dagger-epochs", "5",
-                                             "--run-dir", warm, "--no-export", "--no-progress"]),
-        Stage("export", [PY, "-m", "cascade_train", "export", warm, "--warmstart", "--export-dir", f"{warm}/export"]),
+    stages = clone_stages("catch", o, warm, f"{warm}/export", noise="0.1", seed="1", bc_epochs="15", dagger="3",
+                          dagger_epochs="5") + [
         copy_throw(f"{warm}/export/"),
         Stage("director dataset, round 1", director(1, f"{warm}/export", f"{o}/data/director-catch-r1.bin")),
         Stage("director DAgger, round 1", [PY, "-m", "cascade_train.director_dagger", "catch", "--run", warm,
