@@ -28,6 +28,8 @@
  *
  * ## Versions
  * throw-v1: first version (this file).
+ * throw-v2: 15 % of the throws of value >= 3 start with only 0.10-0.20 s left, as a throw right
+ *   after catching a 1 does in the juggler (src/env/tasks.ts shortDwellFraction).
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -45,7 +47,7 @@ import {
 } from './tasks';
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
-export const THROW_ENV_VERSION = 'throw-v1';
+export const THROW_ENV_VERSION = 'throw-v2';
 
 export interface ThrowEnvConfig {
   def?: JugglerDef;
