@@ -28,8 +28,9 @@ const WORKER_URL = new URL(BUNDLED ? './envWorker.mjs' : './envWorker.ts', impor
 /** A worker that has not answered after this long is reported, not waited on forever. */
 const WORKER_TIMEOUT_MS = 60_000;
 /**
- * How long a waiting thread polls before it blocks. A blocked thread here takes 130-190 µs to
- * wake (measured: the VM's idle vCPU is halted), which is as long as a shard's step of ~8 envs.
+ * How long a waiting thread polls before it blocks. A blocked thread here takes 70-190 µs to
+ * wake (measured: the VM's idle vCPU is halted; bench's threadWakeMicros), the cost of ~4-10
+ * env steps.
  * The main thread polls for its workers' answers; a worker polls for its next command, so a
  * client that steps at once finds it awake. Docs: env-server.md, "Threads".
  */

@@ -43,6 +43,11 @@ class Stage:
         return shlex.join(self.argv)
 
 
+def policy_files(role: str, folder: str) -> list[str]:
+    """The three files of an exported policy (ONNX, metadata, golden vectors) in `folder`."""
+    return [f"{folder}/{f.format(role=role)}" for f in ROLE_FILES]
+
+
 def rel(path: Path) -> str:
     """`path` relative to the repository root when it is inside it (commands stay portable)."""
     try:
@@ -78,7 +83,7 @@ def catch_stages(out: Path, throw_dir: Path) -> tuple[list[Stage], Path]:
     t = rel(throw_dir)
     warm, r1, r2 = f"{o}/catch-bc", f"{o}/director-r1", f"{o}/director-r2"
     copy_throw = lambda dest: Stage(  # noqa: E731  (the director runs the catch beside this throw)
-        f"throw beside it ({t})", ["cp", *[f"{t}/{f.format(role='throw')}" for f in ROLE_FILES], dest])
+        f"throw beside it ({t})", ["cp", *policy_files("throw", t), dest])
     director = lambda seed, policies, dest, *extra: [  # noqa: E731
         "npx", "tsx", "src/server/directorDataset.ts", "--out-catch", dest, "--patterns", "300", "--seconds", "10",
         "--seed", str(seed), "--policies", policies, *extra]
@@ -107,8 +112,8 @@ def throw_director_stages(out: Path, base: Path, catch_dir: Path) -> tuple[list[
     beside the catch in `catch_dir` (period-6 patterns, reference labels, release step ×20)."""
     o, b, c = rel(out), rel(base), rel(catch_dir)
     stages = [
-        Stage("the pair to juggle", ["bash", "-c", f"mkdir -p {shlex.quote(o + '/pair')} && cp {b}/export/throw.onnx {b}/export/throw.json "
-                                     f"{b}/export/throw.golden.json {c}/catch.onnx {c}/catch.json {c}/catch.golden.json {shlex.quote(o + '/pair')}/"]),
+        Stage("the pair to juggle", ["bash", "-c", f"mkdir -p {shlex.quote(o + '/pair')} && " + shlex.join(
+            ["cp", *policy_files("throw", f"{b}/export"), *policy_files("catch", c), f"{o}/pair/"])]),
         Stage("director dataset", ["npx", "tsx", "src/server/directorDataset.ts", "--out-catch", f"{o}/data/director-catch.bin",
                                    "--out-throw", f"{o}/data/director-throw.bin", "--patterns", "300", "--seconds", "10",
                                    "--seed", "3", "--policies", f"{o}/pair"]),
@@ -136,17 +141,21 @@ def record_pipeline(export_dir: Path, role: str, command: str, done: list[dict],
 
     `before`: metadata of the policies this pipeline started from (the throw beside a catch; the
     throw and catch of a director round); the commands that made them head the reproduce chain.
-    `refits`: the one of them this pipeline goes on training; its seconds count in trainingSeconds."""
+    `refits`: the one of them (in `before`) this pipeline goes on training; its seconds count in
+    trainingSeconds."""
     meta_path = export_dir / f"{role}.json"
     meta = json.loads(meta_path.read_text())
     own = round(sum(s["seconds"] for s in done), 1)
     chain: list[str] = []
+    refit_seconds = 0.0
     for path in before:
-        cmd, _ = made_by(path)
+        cmd, seconds = made_by(path)
+        if path == refits:
+            refit_seconds = seconds
         for part in (cmd or "").split(" && "):
             if part and part not in chain:
                 chain.append(part)
-    total = round(own + (made_by(refits)[1] if refits is not None else 0.0), 1)
+    total = round(own + refit_seconds, 1)
     meta["trainingSeconds"] = total
     meta.pop("trainingSecondsNote", None)
     full = " && ".join(chain + [command])
@@ -215,8 +224,8 @@ def main(argv: list[str] | None = None) -> int:
     meta = record_pipeline(export_dir, role, command, done, before, refits)
     print(f"pipeline: {role} trained in {meta['trainingSeconds']} s; exported to {rel(export_dir)}")
     if args.install:
-        for f in ROLE_FILES:
-            shutil.copy(export_dir / f.format(role=role), POLICIES_DIR)
+        for f in policy_files(role, str(export_dir)):
+            shutil.copy(f, POLICIES_DIR)
         print(f"pipeline: installed into {rel(POLICIES_DIR)}")
     return 0
 

@@ -19,13 +19,13 @@ import numpy as np
 
 from .bc import THROW_TIME_LEFT_INDEX
 from .env_server import EnvServer
-
-DT_S = 0.01
+from .spec import committed_entry
 
 
 def mean_error(session, last_steps: int | None, episodes: int, seed: int, num_envs: int = 32) -> float:
     """Mean relative velocity error over `episodes` throws; the reference acts when the time left
     is at most `last_steps` control steps (None: the reference throughout)."""
+    dt_s = committed_entry("throw")["dtS"]
     server = EnvServer("throw", num_envs, seed=seed)
     try:
         obs, _ = server.reset([seed + i for i in range(num_envs)])
@@ -35,7 +35,7 @@ def mean_error(session, last_steps: int | None, episodes: int, seed: int, num_en
                 action = server.reference(obs)
             else:
                 action = session.run(None, {"obs": obs.astype(np.float32)})[0]
-                late = obs[:, THROW_TIME_LEFT_INDEX] <= last_steps * DT_S + 1e-6
+                late = obs[:, THROW_TIME_LEFT_INDEX] <= last_steps * dt_s + 1e-6
                 if last_steps > 0 and late.any():
                     action[late] = server.reference(obs[late])
             step = server.step(action)
