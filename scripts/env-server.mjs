@@ -1,5 +1,5 @@
 // The env server's launcher (`npm run -s env-server -- ARGS`, and what the TypeScript and Python
-// clients spawn): bundles src/server/envServer.ts and its worker with esbuild, then runs the bundle
+// clients spawn): bundles src/server/envServer.ts with esbuild, then runs the bundle
 // in this process. Bundled, every call between our modules is a plain call (tsx's per-module
 // transform routes each imported name through a getter), which makes the env step measurably
 // cheaper (docs/RESULTS.md, "Speed"). The bundle is built from the TypeScript source at every
@@ -27,18 +27,13 @@ const cacheRoot = join(root, 'node_modules', '.cache', 'cascade-env-server');
 
 async function bundle() {
   const result = await build({
-    entryPoints: {
-      envServer: join(root, 'src/server/envServer.ts'),
-      envWorker: join(root, 'src/server/envWorker.ts'),
-    },
+    entryPoints: { envServer: join(root, 'src/server/envServer.ts') },
     bundle: true,
     platform: 'node',
     format: 'esm',
     target: 'node20',
     outdir: 'out',
     outExtension: { '.js': '.mjs' },
-    // shardedEnvBatch.ts starts envWorker.mjs beside the bundle instead of envWorker.ts under tsx.
-    define: { __CASCADE_BUNDLED__: 'true' },
     write: false,
     logLevel: 'silent',
   });

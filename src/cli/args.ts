@@ -11,7 +11,13 @@ export class UsageError extends Error {
 
 export type FlagSpec = Record<
   string,
-  { type: 'boolean' | 'number' | 'string'; default?: unknown; help?: string }
+  {
+    type: 'boolean' | 'number' | 'string';
+    default?: unknown;
+    help?: string;
+    /** The flag no longer exists: passing it is a UsageError that says so and gives this hint. */
+    removed?: string;
+  }
 >;
 
 export interface ParsedArgs {
@@ -39,6 +45,8 @@ export function parseArgs(argv: string[], spec: FlagSpec, usage: string): Parsed
     const name = arg.slice(2, eq === -1 ? undefined : eq);
     const s = spec[name];
     if (!s) throw new UsageError(`unknown option --${name}`, usage);
+    if (s.removed !== undefined)
+      throw new UsageError(`unknown option --${name} (removed: ${s.removed})`, usage);
     if (s.type === 'boolean') {
       if (eq !== -1) throw new UsageError(`--${name} takes no value`, usage);
       flags[name] = true;

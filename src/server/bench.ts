@@ -1,5 +1,7 @@
 // Env server throughput through the real stdio protocol, from this (client) process:
-// env-steps per second with 64 envs a message (issue 3 "Speed": target >= 50,000).
+// env-steps per second with 64 envs a message (issue 3 "Speed": target >= 50,000). The server
+// runs its envs on one thread, as training uses it (training/cascade_train/env_server.py).
+import { mulberry32, signedUnit } from '../sim/random';
 import { EnvServerClient } from './envClient';
 
 export interface EnvServerBenchOptions {
@@ -9,16 +11,11 @@ export interface EnvServerBenchOptions {
   numEnvs?: number;
   /** Messages timed after the warm-up (default 2000). */
   messages?: number;
-  /** Server threads (default 2: this machine has 2 cores; the one-thread figure is reported too). */
-  workers?: number;
 }
 
 export interface EnvServerBenchResult {
-  /** With `envServerWorkers` server threads. */
+  /** Env-steps per second: `envServerEnvsPerMessage` envs a step message, one server thread. */
   envServerStepsPerSecond: number;
-  /** The same with the envs on one thread. */
-  envServerStepsPerSecondOneThread: number;
-  envServerWorkers: number;
   envServerEnv: string;
   envServerEnvsPerMessage: number;
   envServerMessages: number;
@@ -26,13 +23,8 @@ export interface EnvServerBenchResult {
 
 /** Random actions in [-1, 1], fixed seed so runs are comparable. */
 function randomActions(count: number, seed: number): Float32Array {
-  let a = seed >>> 0;
-  const out = new Float32Array(count);
-  for (let i = 0; i < count; i++) {
-    a = (Math.imul(a, 1664525) + 1013904223) >>> 0;
-    out[i] = (a / 4294967296) * 2 - 1;
-  }
-  return out;
+  const rng = mulberry32(seed);
+  return Float32Array.from({ length: count }, () => signedUnit(rng));
 }
 
 export async function benchEnvServer(
@@ -41,27 +33,7 @@ export async function benchEnvServer(
   const env = options.env ?? 'catch';
   const numEnvs = options.numEnvs ?? 64;
   const messages = options.messages ?? 2000;
-  const workers = options.workers ?? 2;
-  const oneThread = await timeSteps(env, numEnvs, messages, 1);
-  const threaded = workers === 1 ? oneThread : await timeSteps(env, numEnvs, messages, workers);
-  return {
-    envServerStepsPerSecond: threaded,
-    envServerStepsPerSecondOneThread: oneThread,
-    envServerWorkers: workers,
-    envServerEnv: env,
-    envServerEnvsPerMessage: numEnvs,
-    envServerMessages: messages,
-  };
-}
-
-/** Env-steps per second through one server with `workers` threads. */
-async function timeSteps(
-  env: string,
-  numEnvs: number,
-  messages: number,
-  workers: number,
-): Promise<number> {
-  const client = await EnvServerClient.start({ env, numEnvs, seed: 1, workers });
+  const client = await EnvServerClient.start({ env, numEnvs, seed: 1 });
   try {
     await client.reset(Array.from({ length: numEnvs }, (_, i) => i));
     // A handful of pre-drawn action batches: generating them is not what is measured.
@@ -73,7 +45,12 @@ async function timeSteps(
     const start = process.hrtime.bigint();
     for (let m = 0; m < messages; m++) await client.step(batches[m % batches.length]);
     const seconds = Number(process.hrtime.bigint() - start) / 1e9;
-    return Math.round((messages * numEnvs) / seconds);
+    return {
+      envServerStepsPerSecond: Math.round((messages * numEnvs) / seconds),
+      envServerEnv: env,
+      envServerEnvsPerMessage: numEnvs,
+      envServerMessages: messages,
+    };
   } finally {
     await client.close();
   }

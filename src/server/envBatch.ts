@@ -1,5 +1,5 @@
-// A batch of envs stepped together: the in-process kind here, the worker-thread kind in
-// shardedEnvBatch.ts. Both write into caller-owned typed arrays (the reply's layout).
+// A batch of envs stepped together in the server's one thread, writing into caller-owned typed
+// arrays (the reply's layout).
 import type { Env } from '../env/types';
 import { FLAG_TERMINATED, FLAG_TRUNCATED, type EnvInfo } from './protocol';
 

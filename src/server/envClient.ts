@@ -30,8 +30,6 @@ export interface EnvServerOptions {
   numEnvs: number;
   seed?: number;
   config?: Record<string, unknown>;
-  /** Threads the server splits its envs over (default 1). */
-  workers?: number;
 }
 
 /** The server answered with an error frame (the message says what and where). */
@@ -85,8 +83,6 @@ export class EnvServerClient {
       String(options.seed ?? 0),
       '--config',
       JSON.stringify(options.config ?? {}),
-      '--workers',
-      String(options.workers ?? 1),
     ];
     const child = spawn(process.execPath, args, { stdio: ['pipe', 'pipe', 'pipe'] });
     const client = new EnvServerClient(child, options.numEnvs);

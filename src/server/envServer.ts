@@ -4,9 +4,8 @@
 import { parseArgs, UsageError } from '../cli/args';
 import type { Env } from '../env/types';
 import { lookupEnvKind } from './envRegistry';
-import { LocalEnvBatch, type EnvBatch } from './envBatch';
+import { LocalEnvBatch } from './envBatch';
 import { EnvServerCore } from './envServerCore';
-import { ShardedEnvBatch } from './shardedEnvBatch';
 import { encodeFrame, HEADER_BYTES, MAX_BODY_BYTES, OP_ERROR } from './protocol';
 
 const USAGE = `usage: npm run -s env-server -- --env NAME [--envs N] [--seed S] [--config JSON]
@@ -15,11 +14,9 @@ Hosts N environments speaking the binary protocol of docs/env-server.md on stdin
   --env NAME     environment to host (catch, throw, test-reach)
   --envs N       number of environments (default 1, at most 4096)
   --seed S       base seed; env i is created with seed S + i (default 0)
-  --workers W    split the envs over W threads (default 1; results are the same)
   --config JSON  env config object passed to every env (default {})`;
 
 const MAX_ENVS = 4096;
-const MAX_WORKERS = 16;
 
 /** Splits the byte stream on stdin into frames and answers each in order. */
 function serve(core: EnvServerCore): void {
@@ -68,7 +65,10 @@ async function main(argv: string[]): Promise<number> {
         envs: { type: 'number', default: 1 },
         seed: { type: 'number', default: 0 },
         config: { type: 'string', default: '{}' },
-        workers: { type: 'number', default: 1 },
+        workers: {
+          type: 'number',
+          removed: 'the envs step on one thread (docs/env-server.md, "One thread")',
+        },
         help: { type: 'boolean' },
       },
       USAGE,
@@ -105,23 +105,10 @@ async function main(argv: string[]): Promise<number> {
     return fail('--config must be a JSON object');
   const found = await lookupEnvKind(flags.env);
   if (!found.ok) return fail(found.message);
-  const workers = flags.workers as number;
-  if (!Number.isInteger(workers) || workers < 1 || workers > MAX_WORKERS)
-    return fail(`--workers must be an integer in 1..${MAX_WORKERS}, got ${workers}`);
-  let batch: EnvBatch;
+  let batch: LocalEnvBatch;
   try {
     const create = (i: number): Env => found.kind.create(i, seed + i, config);
-    batch =
-      workers === 1 || numEnvs === 1
-        ? new LocalEnvBatch(Array.from({ length: numEnvs }, (_, i) => create(i)))
-        : await ShardedEnvBatch.start({
-            envName: flags.env,
-            config,
-            seed,
-            numEnvs,
-            workers: Math.min(workers, numEnvs),
-            createLocal: create,
-          });
+    batch = new LocalEnvBatch(Array.from({ length: numEnvs }, (_, i) => create(i)));
   } catch (err) {
     return fail(`cannot create env "${flags.env}": ${(err as Error).message}`);
   }

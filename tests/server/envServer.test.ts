@@ -158,6 +158,7 @@ describe('env server', () => {
     [['--env', 'test-reach', '--envs', '0'], /--envs must be an integer/],
     [['--env', 'test-reach', '--config', '{x'], /--config is not valid JSON/],
     [[], /--env is required/],
+    [['--env', 'test-reach', '--workers', '2'], /unknown option --workers \(removed: .*one thread/],
   ])('rejects bad arguments %j with a message and exit 2', (args, message) => {
     const r = spawnSync(process.execPath, [ENV_SERVER_LAUNCHER, ...args], {
       input: Buffer.alloc(0),
@@ -225,30 +226,5 @@ describe('env server', () => {
       ended += Object.keys(info).length;
     }
     expect(ended).toBeGreaterThan(4);
-  });
-
-  it('gives the same results with the envs split over worker threads', async () => {
-    const one = await EnvServerClient.start({ env: 'catch', numEnvs: 5, seed: 9, workers: 1 });
-    clients.push(one);
-    const two = await EnvServerClient.start({ env: 'catch', numEnvs: 5, seed: 9, workers: 2 });
-    clients.push(two);
-    const seeds = [null, 3, null, 4, 5];
-    const a = await one.reset(seeds);
-    const b = await two.reset(seeds);
-    expect(Array.from(b.obs)).toEqual(Array.from(a.obs));
-    expect(b.infos).toEqual(a.infos);
-    let ended = 0;
-    for (let t = 0; t < 120; t++) {
-      const actions = Float32Array.from({ length: 15 }, (_, k) => Math.sin(0.37 * t + k));
-      const ra = await one.step(actions);
-      const rb = await two.step(actions);
-      expect(Array.from(rb.obs)).toEqual(Array.from(ra.obs));
-      expect(Array.from(rb.rewards)).toEqual(Array.from(ra.rewards));
-      expect(Array.from(rb.flags)).toEqual(Array.from(ra.flags));
-      expect(Array.from(rb.finalObs)).toEqual(Array.from(ra.finalObs));
-      expect(rb.finalInfo).toEqual(ra.finalInfo);
-      ended += Object.keys(ra.finalInfo).length;
-    }
-    expect(ended).toBeGreaterThan(5);
   });
 });

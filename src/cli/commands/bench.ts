@@ -20,7 +20,8 @@ Measures (medians):
                    machine is shared (cpuStealPercent: CPU time the VM's host took meanwhile)
   threadWakeMicros how long a sleeping thread takes to wake here (median; the host's state:
                    ~70 µs quiet, ~190 µs busy, with no steal counted)
-plus the notation benchmark and the env server's envServerStepsPerSecond (64 envs a message).
+plus the notation benchmark and the env server's envServerStepsPerSecond (64 envs a message, the
+server on one thread, as training runs it).
   --controller C   policies for the loop: learned (default when policies/ has them) or reference
   --quick          fewer repetitions (a smoke run)
   --json           one JSON object on stdout`;
