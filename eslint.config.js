@@ -1,4 +1,4 @@
-// Lint rules for Cascade; the core layers may not import three.js or entry-point code (DESIGN.md).
+// Lint rules for Cascade; the core layers may not import three.js or entry-point code (docs/design.md).
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 

@@ -8,7 +8,7 @@ import { openBrowser, waitFrames } from '../tests/browser/harness';
 import { mlpModel } from '../tests/browser/onnxFixture';
 
 /**
- * Stand-in learned policies for timing only: random-weight MLPs of the seed's size (512, 256), as
+ * Stand-in learned policies for timing only: random-weight MLPs of the thesis's size (512, 256), as
  * heavy per query as trained ones; they do not juggle (balls drop), so only the cost is meaningful.
  */
 function fixturePolicyFiles(): Record<string, Buffer> {

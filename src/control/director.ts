@@ -1,4 +1,4 @@
-// The director: the seed's juggling sequence (§3.1) over a two-arm world. It keeps the beat clock
+// The director: the thesis's juggling sequence (§3.1) over a two-arm world. It keeps the beat clock
 // and the throw plan, switches each hand between catch mode (empty) and throw mode (holding), asks
 // the two policies for actions in one batch per role, releases on the beat, and keeps the books
 // (throws, catches, drops with their diagnosis). Implements JugglerSession.
@@ -28,7 +28,7 @@ export const LATE_MIN_DWELL_S = 0.06;
 export const LATE_GRACE_S = 0.15;
 /**
  * A 1 leaves this much before its beat, s: it lands that much earlier too, so the hand it goes to
- * has more than the seed's bare 0.1 s (at 0.5 s hand period) to turn it into its next throw.
+ * has more than the thesis's bare 0.1 s (at 0.5 s hand period) to turn it into its next throw.
  */
 export const ONE_EARLY_S = 0.08;
 /** A 1 leaves early only if its ball has been in the hand at least this long by then, s. */
@@ -43,7 +43,7 @@ const LATE_MIN_FLIGHT_FRACTION = 0.6;
 /** The notation services the director uses (the siteswap library, wired by the session factory). */
 export interface DirectorNotation {
   parse(text: string): { ok: true; pattern: Pattern } | { ok: false; message: string };
-  /** Seed eq. 2.1 for a throw value: flight time and the dwell before it, s. */
+  /** Thesis eq. 2.1 for a throw value: flight time and the dwell before it, s. */
   timing(value: number): { flightTimeS: number; dwellS: number };
   /**
    * Throws that take the balls from `from` (at the start of its period) to `to`'s state, hand by
@@ -401,14 +401,14 @@ export class Director implements JugglerSession {
       if (held !== null) {
         this.releaseAs(hand, e, this.flightS(e, this.world.timeS));
       } else if (isLate) {
-        // A late catch: throw as soon as it is caught, aiming to land on time (seed §3.1).
+        // A late catch: throw as soon as it is caught, aiming to land on time (thesis §3.1).
         this.late[hand] = { entry: e, giveUpS: this.world.timeS + LATE_GRACE_S, releaseS: null };
       }
     }
   }
 
   /**
-   * Flight time of a planned throw released at `releaseS`: the seed's eq. 2.1, except when the
+   * Flight time of a planned throw released at `releaseS`: the thesis's eq. 2.1, except when the
    * destination hand also throws on the beat before the landing one (a sync pair followed by
    * `!`, mixed transitions): then the ball comes down after that release, not during it (a hand
    * holds one ball), leaving a shorter dwell.

@@ -1,5 +1,5 @@
 // The director's notation services over the siteswap library: parsing with readable messages,
-// the seed's timing (eq. 2.1) for the session's hand period and dwell ratio, basic patterns.
+// the thesis's timing (eq. 2.1) for the session's hand period and dwell ratio, basic patterns.
 import { parseSiteswap, throwTiming, throwValueChar } from '../siteswap';
 import type { Pattern } from '../siteswap/types';
 import type { DirectorNotation } from './director';

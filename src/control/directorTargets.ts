@@ -1,12 +1,12 @@
-// Throw targets from the schedule and the seed's timing: release velocity between two points for a
-// given flight time (seed eq. 2.2-2.3, generalised to release and catch at different heights).
+// Throw targets from the schedule and the thesis's timing: release velocity between two points for a
+// given flight time (thesis eq. 2.2-2.3, generalised to release and catch at different heights).
 
 export const GRAVITY_MPS2 = 9.81;
 
 /**
  * Velocity (m/s, world frame) that carries a ball from `releaseM` to `catchM` in `flightTimeS`
  * under gravity and a horizontal wind: v_x = (Δx − w·T²/2) / T, v_y = Δy / T + g·T / 2. With
- * Δy = 0 and no wind this is exactly the seed's eq. 2.2 (v_y = 9.81·T/2) and eq. 2.3 (v_x = D/T).
+ * Δy = 0 and no wind this is exactly the thesis's eq. 2.2 (v_y = 9.81·T/2) and eq. 2.3 (v_x = D/T).
  */
 export function throwVelocityMps(
   releaseM: readonly [number, number],

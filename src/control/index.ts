@@ -14,7 +14,7 @@ export type { JugglerSession, SessionEvent, SessionOptions, SessionStats } from 
 export { Director } from './director';
 export { describePattern, unsupportedReason, type Verdict } from './verdict';
 
-/** Seed Table 1 hand period and the seed's dwell ratio; no wind. */
+/** Thesis Table 1 hand period and the thesis's dwell ratio; no wind. */
 export function defaultSessionOptions(): SessionOptions {
   return { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0, seed: 0 };
 }

@@ -3,16 +3,16 @@
 import type { SceneSnapshot } from '../sim/snapshot';
 
 export interface SessionOptions {
-  /** Hand period in seconds (seed Table 1: 0.5). */
+  /** Hand period in seconds (thesis Table 1: 0.5). */
   handPeriodS: number;
-  /** Dwell ratio (seed: 0.7). */
+  /** Dwell ratio (thesis: 0.7). */
   dwellRatio: number;
   /** Horizontal wind acceleration on airborne balls, m/s². */
   windMps2: number;
   seed: number;
   /**
    * Aim throws into the wind (release velocity corrected for the drift over the flight); default
-   * true. False leaves the wind entirely to the catch, as in the seed.
+   * true. False leaves the wind entirely to the catch, as in the thesis.
    */
   aimIntoWind?: boolean;
 }

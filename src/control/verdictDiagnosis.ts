@@ -19,7 +19,7 @@ export interface ThrowRecord {
   releaseM: [number, number];
   wantedMps: [number, number];
   achievedMps: [number, number];
-  /** Nominal flight time for this value (seed eq. 2.1), s. */
+  /** Nominal flight time for this value (thesis eq. 2.1), s. */
   plannedFlightS: number;
   /** Destination hand's nominal catch point, world frame, m. */
   catchPointM: [number, number];

@@ -1,4 +1,4 @@
-// CatchEnv: the right arm of the juggler must catch one incoming ball (seed §3.3.1, §4.1).
+// CatchEnv: the right arm of the juggler must catch one incoming ball (thesis §3.3.1, §4.1).
 // Same world code as the juggle (src/sim), with one arm and one ball; obs via observations.ts.
 /*
  * ## Description
@@ -16,13 +16,13 @@
  * | 8-10  | q_shoulder/elbow/wrist| rad   | joint limits  |
  * | 11-13 | w_shoulder/elbow/wrist| rad/s | ±60           |
  * | 14    | wind_x                | m/s²  | ±3            |
- * The seed's state (§4.1.1) plus joint speeds (the arm's state is then Markov) and the wind.
+ * The thesis's state (§4.1.1) plus joint speeds (the arm's state is then Markov) and the wind.
  *
  * ## Action (3 floats in [-1, 1])
  * Target joint angles, -1 = lower limit, +1 = upper limit (src/env/actions.ts, the one mapping);
  * held for the 10 ms step by the joint servos.
  *
- * ## Reward (seed eq. 3.2-3.4, Table 1 weights; src/env/rewards.ts)
+ * ## Reward (thesis eq. 3.2-3.4, Table 1 weights; src/env/rewards.ts)
  * every step: −w1·Σ_j|ω_t − ω_{t−1}| (− w_intercept·|palm − intercept|, off by default);
  * at the end: +w2·R_catch, R_catch = −1 on a miss, −min(1, |p̄_y − p_y|) on a catch (p̄_y: the
  * catching line, the def's catch point height; p_y: the palm height at the catch).

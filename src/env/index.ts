@@ -36,7 +36,7 @@ export {
   type CatchTask,
   type ThrowTask,
 } from './tasks';
-/** Reward weights (seed Table 1 defaults) and the effort term. */
+/** Reward weights (thesis Table 1 defaults) and the effort term. */
 export {
   defaultCatchRewardWeights,
   defaultThrowRewardWeights,

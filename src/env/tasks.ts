@@ -11,11 +11,11 @@ export interface TaskDistribution {
   values: number[];
   /** Relative weight of each entry of `values` (default: equal). */
   valueWeights?: number[];
-  /** Hand period range, s (seed text: 0.44-0.55 s for 7 down to 3 balls). */
+  /** Hand period range, s (thesis text: 0.44-0.55 s for 7 down to 3 balls). */
   handPeriodS: [number, number];
-  /** Dwell ratio range for values >= 2 (seed: 0.7). */
+  /** Dwell ratio range for values >= 2 (thesis: 0.7). */
   dwellRatio: [number, number];
-  /** Dwell ratio range for a 1 (seed: 0.2). */
+  /** Dwell ratio range for a 1 (thesis: 0.2). */
   dwellRatioValue1: [number, number];
   /** Probability that an episode has wind, and its largest magnitude, m/s². */
   windProbability: number;
@@ -131,7 +131,7 @@ export function armPointInWorld(
   return { x: -sign * def.shoulderHalfWidthM + sign * p.x, y: def.shoulderHeightM + p.y };
 }
 
-/** Rhythm of one throw: value, hand period, dwell ratio and the seed eq. 2.1 air time. */
+/** Rhythm of one throw: value, hand period, dwell ratio and the thesis eq. 2.1 air time. */
 export interface ThrowRhythm {
   value: number;
   handPeriodS: number;
@@ -262,7 +262,7 @@ export interface ThrowTask {
   toArm: ArmId;
   /** Seconds until the automatic release. */
   timeLeftS: number;
-  /** Wanted release velocity, world frame, m/s (seed eq. 2.2-2.3 toward the catch point). */
+  /** Wanted release velocity, world frame, m/s (thesis eq. 2.2-2.3 toward the catch point). */
   wantedVx: number;
   wantedVy: number;
   arm: ArmStart;

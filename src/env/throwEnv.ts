@@ -1,9 +1,9 @@
 // ThrowEnv: the right arm holds a ball and must release it at the wanted velocity when the beat
-// comes (seed §3.3.2, §4.1). Same world code as the juggle, one arm and one ball.
+// comes (thesis §3.3.2, §4.1). Same world code as the juggle, one arm and one ball.
 /*
  * ## Description
  * The hand has just caught a ball (palm near the catch point, moving down). It must bring the
- * ball to the release point and move it at the wanted velocity v̄ (seed eq. 2.1-2.3 for a throw
+ * ball to the release point and move it at the wanted velocity v̄ (thesis eq. 2.1-2.3 for a throw
  * of value 1-11 to this or the other hand's catch point) when the time left reaches 0: the ball
  * is then released automatically with the palm's velocity.
  *
@@ -17,7 +17,7 @@
  * ## Action (3 floats in [-1, 1])
  * Target joint angles, as CatchEnv (src/env/actions.ts).
  *
- * ## Reward (seed eq. 3.5-3.8, Table 1 weights; src/env/rewards.ts)
+ * ## Reward (thesis eq. 3.5-3.8, Table 1 weights; src/env/rewards.ts)
  * every step: −w3·Σ_j|ω_t − ω_{t−1}|; at release: −w4·‖p̄ − p‖² − w5·‖v̄ − v‖², p̄ the def's
  * release point, p and v the ball's position and velocity at release (arm frame).
  *

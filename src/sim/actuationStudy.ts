@@ -1,4 +1,4 @@
-// The measurement behind the actuation choice (docs/physics.md): the seed's explicit torque PD
+// The measurement behind the actuation choice (docs/physics.md): the thesis's explicit torque PD
 // (eq. 4.1, kp 1200, kv 70) applied with applyTorque versus the implicit motor servo, same arm.
 import { RevoluteJoint, Vec2, World, type Body } from 'planck';
 import { defaultJugglerDef, JOINT_COUNT, type JugglerDef } from './def';
@@ -56,7 +56,7 @@ function buildTorqueArm(def: JugglerDef): {
   return { world, bodies, joints };
 }
 
-/** Runs the seed's explicit PD at `stepS`, torques capped at the def's limits or not. */
+/** Runs the thesis's explicit PD at `stepS`, torques capped at the def's limits or not. */
 export function explicitPdRun(
   stepS: number,
   capTorque: boolean,

@@ -64,7 +64,7 @@ export interface ArmPoint {
  * is its mirror image, so its planck joint angle is the negative of the anatomical one.
  */
 export interface JugglerDef {
-  /** Control step of every actuation and observation, seconds (seed Table 1: 10 ms). */
+  /** Control step of every actuation and observation, seconds (thesis Table 1: 10 ms). */
   controlDtS: number;
   /** planck sub-steps per control step; the servo law is re-evaluated at each one. */
   substeps: number;
@@ -81,7 +81,7 @@ export interface JugglerDef {
   palmOffsetM: number;
   /**
    * Servo rate kp/kv, 1/s: each sub-step the joint motor's target speed is
-   * `rate·(θ̄ − θ)`, its torque capped at the joint limit (the seed's kp 1200, kv 70 → 17.1).
+   * `rate·(θ̄ − θ)`, its torque capped at the joint limit (the thesis's kp 1200, kv 70 → 17.1).
    */
   servoRatePerS: number;
   /**

@@ -42,5 +42,5 @@ export {
   BALL_STORED,
   type SceneSnapshot,
 } from './snapshot';
-/** Throw timing and targets (seed eq. 2.1-2.3, exact ballistic form with wind). */
+/** Throw timing and targets (thesis eq. 2.1-2.3, exact ballistic form with wind). */
 export { airTimeS, ballisticVelocity } from './ballistics';

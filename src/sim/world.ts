@@ -131,7 +131,7 @@ export class JugglerWorld {
       });
       const com = seg.comFraction * seg.lengthM;
       const rg = seg.gyrationFraction * seg.lengthM;
-      // No fixtures: nothing collides (seed: no ball-body or body-body collisions); mass is set.
+      // No fixtures: nothing collides (thesis: no ball-body or body-body collisions); mass is set.
       body.setMassData({
         mass: seg.massKg,
         center: new Vec2(0, -com),

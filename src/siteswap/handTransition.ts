@@ -1,6 +1,6 @@
 // Shortest transitions where hands matter (sync, mixed, async <-> sync): a breadth-first search over
 // hand-aware states, one beat per layer, each beat either async (the beat-parity hand throws) or a
-// sync pair (both hands throw, `x` allowed). Ball counts change as in seed Fig. 11.
+// sync pair (both hands throw, `x` allowed). Ball counts change as in thesis Fig. 11.
 import type { HandState } from './handState';
 import type { Hand, TransitionHandThrow } from './types';
 

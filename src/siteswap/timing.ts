@@ -1,13 +1,13 @@
-// Throw timing from the seed thesis (eq. 2.1-2.3): flight time, dwell, vertical and horizontal
+// Throw timing from the thesis (eq. 2.1-2.3): flight time, dwell, vertical and horizontal
 // release speed of a throw of a given value. A beat is half a hand period, in async and sync alike.
 
-/** Gravity used by the seed's eq. 2.2, m/s^2. */
+/** Gravity used by the thesis's eq. 2.2, m/s^2. */
 export const GRAVITY_MPS2 = 9.81;
-/** Hand period of the seed's Table 1, s (its text gives 0.55 s for 3 balls down to 0.44 s for 7). */
+/** Hand period of the thesis's Table 1, s (its text gives 0.55 s for 3 balls down to 0.44 s for 7). */
 export const DEFAULT_HAND_PERIOD_S = 0.5;
-/** Fraction of a hand period a ball spends in the hand (seed: about 70 %). */
+/** Fraction of a hand period a ball spends in the hand (thesis: about 70 %). */
 export const DEFAULT_DWELL_RATIO = 0.7;
-/** Dwell ratio for a throw of value 1, which must be thrown again on the next beat (seed: 0.2). */
+/** Dwell ratio for a throw of value 1, which must be thrown again on the next beat (thesis: 0.2). */
 export const DEFAULT_DWELL_RATIO_VALUE_1 = 0.2;
 
 export interface TimingOptions {
@@ -15,7 +15,7 @@ export interface TimingOptions {
   handPeriodS: number;
   /** Dwell time / hand period for values >= 2, in [0, 1). */
   dwellRatio: number;
-  /** Dwell ratio used instead for value 1 (default 0.2, as the seed). */
+  /** Dwell ratio used instead for value 1 (default 0.2, as in the thesis). */
   dwellRatioValue1?: number;
 }
 

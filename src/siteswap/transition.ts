@@ -1,4 +1,4 @@
-// Shortest transitions between patterns, also across ball counts (seed Fig. 11: to add a ball,
+// Shortest transitions between patterns, also across ball counts (thesis Fig. 11: to add a ball,
 // free the beat it arrives on; to remove one, catch it and put it away). Async: a state is the set
 // of beats balls land on, the shortest length has a closed form, and a breadth-first search takes
 // over when a throw would exceed the cap. With sync pairs, src/siteswap/handTransition.ts searches.

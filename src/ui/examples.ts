@@ -21,5 +21,5 @@ export const EXAMPLE_PATTERNS: readonly ExamplePattern[] = [
   { pattern: '51', name: '3-ball shower' },
   { pattern: '24[54]', name: 'multiplex (not possible for this body)' },
   { pattern: '6', name: '6-ball fountain' },
-  { pattern: '7', name: '7-ball cascade (beyond the seed’s body)' },
+  { pattern: '7', name: '7-ball cascade (beyond the thesis’s body)' },
 ];

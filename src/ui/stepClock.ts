@@ -1,7 +1,7 @@
 // Fixed-timestep accumulator: turns wall-clock frame time into a whole number of 10 ms simulation
 // steps, so physics never sees a frame delta. Pure; the animation loop in app.ts drives it.
 
-/** The simulation's control step, seconds (seed Table 1). */
+/** The simulation's control step, seconds (thesis Table 1). */
 export const SIM_STEP_S = 0.01;
 /** A frame longer than this (tab in background, breakpoint) is not caught up; seconds. */
 export const MAX_FRAME_S = 0.1;

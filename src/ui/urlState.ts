@@ -7,9 +7,9 @@ export type ControllerChoice = 'learned' | 'reference';
 
 export interface AppSettings {
   pattern: string;
-  /** Hand period in seconds (seed Table 1: 0.5 s). */
+  /** Hand period in seconds (thesis Table 1: 0.5 s). */
   handPeriodS: number;
-  /** Dwell ratio: fraction of the hand period a ball is held (seed: 0.7). */
+  /** Dwell ratio: fraction of the hand period a ball is held (thesis: 0.7). */
   dwellRatio: number;
   /** Horizontal wind acceleration on airborne balls, m/s². */
   windMps2: number;

@@ -1,4 +1,4 @@
-// Browser test harness: Debian's Chromium via playwright-core (DESIGN.md flags, fresh profile), a
+// Browser test harness: Debian's Chromium via playwright-core (flags in docs/design.md, fresh profile), a
 // `vite preview` of dist/ on a free loopback port, console-error capture and screenshots.
 import { mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
 import { createServer } from 'node:net';

@@ -1,6 +1,6 @@
 // Small ONNX actors built in the test (seeded random weights), so the browser tests and benchmark can
 // exercise the learned-policy path (fetch, onnxruntime-web wasm, session steps) without trained
-// policies: `action = tanh(obs · W)`, or an MLP of the seed's size (512, 256 ReLU, tanh out).
+// policies: `action = tanh(obs · W)`, or an MLP of the thesis's size (512, 256 ReLU, tanh out).
 // Written as ONNX protobuf by hand: ModelProto → GraphProto (MatMul, Add, Relu, Tanh).
 
 /** Protobuf writer for the few field kinds ONNX needs. */

@@ -143,7 +143,7 @@ describe('director over perfect hands', () => {
     expect(new Set(late.map((e) => e.value))).toEqual(new Set([6, 4]));
   });
 
-  it('adds balls 3 -> 4 -> 5 -> 6 while juggling (seed Fig. 11) and removes them again', async () => {
+  it('adds balls 3 -> 4 -> 5 -> 6 while juggling (thesis Fig. 11) and removes them again', async () => {
     const { d, world } = director('3');
     await run(d, 3);
     for (const balls of [4, 5, 6]) {

@@ -180,7 +180,7 @@ describe('running the plan (ball bookkeeping)', () => {
     );
     expect(two.problems[0].message).toMatch(/2 balls due/);
   });
-  it('adds a ball as in the seed Fig. 11: 2 -> 3 by throwing 3s on beats 4 and 5', () => {
+  it('adds a ball as in the thesis Fig. 11: 2 -> 3 by throwing 3s on beats 4 and 5', () => {
     const plan = new ThrowPlan(patternSegment(asyncPattern([2]), 0));
     let slots = startSlots(plan, 2);
     slots = runPlan(plan, slots, 0, 4).slots;
@@ -243,7 +243,7 @@ describe('start-up', () => {
 });
 
 describe('throw targets', () => {
-  it('is the seed eq. 2.2-2.3 for release and catch at one height', () => {
+  it('is the thesis eq. 2.2-2.3 for release and catch at one height', () => {
     // A 3 at 0.5 s hand period, dwell 0.7: T = 0.5 (1.5 - 0.7) = 0.4 s.
     const [vx, vy] = throwVelocityMps([-0.25, 1.0], [0.3, 1.0], 0.4);
     expect(vx).toBeCloseTo(0.55 / 0.4, 12);

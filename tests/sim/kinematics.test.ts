@@ -1,5 +1,5 @@
 // Arm kinematics and ballistics: IK round trips, the Jacobian against finite differences, the
-// velocity pseudo-inverse, throw targets (seed eq. 2.1-2.3) and the catching-line crossing.
+// velocity pseudo-inverse, throw targets (thesis eq. 2.1-2.3) and the catching-line crossing.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
@@ -77,7 +77,7 @@ describe('arm kinematics', () => {
 });
 
 describe('ballistics', () => {
-  it('follows seed eq. 2.1-2.3 at equal heights without wind', () => {
+  it('follows thesis eq. 2.1-2.3 at equal heights without wind', () => {
     expect(airTimeS(3, 0.5, 0.7)).toBeCloseTo(0.4, 12);
     expect(airTimeS(1, 0.5, 0.2)).toBeCloseTo(0.15, 12);
     const v = ballisticVelocity(-0.09, 1.05, 0.25, 1.05, 0.4, 9.81);

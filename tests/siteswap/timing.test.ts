@@ -1,4 +1,4 @@
-// Seed eq. 2.1-2.3: flight time, dwell, vertical and horizontal speed with units.
+// Thesis eq. 2.1-2.3: flight time, dwell, vertical and horizontal speed with units.
 import { describe, expect, it } from 'vitest';
 import {
   apexHeightM,
@@ -17,7 +17,7 @@ describe('throwTiming', () => {
     expect(t.dwellS).toBeCloseTo(0.35, 12);
     expect(t.verticalSpeedMps).toBeCloseTo(1.962, 12);
   });
-  it('value 9 needs about 9.3 m/s and value 11 about 11.8 m/s (DESIGN.md)', () => {
+  it('value 9 needs about 9.3 m/s and value 11 about 11.8 m/s (thesis eq. 2.2)', () => {
     expect(throwTiming(9, opts).verticalSpeedMps).toBeCloseTo(9.3195, 4);
     expect(throwTiming(11, opts).verticalSpeedMps).toBeCloseTo(11.772, 3);
   });
@@ -28,7 +28,7 @@ describe('throwTiming', () => {
   it('value 0 is an empty hand', () => {
     expect(throwTiming(0, opts)).toEqual({ flightTimeS: 0, dwellS: 0, verticalSpeedMps: 0 });
   });
-  it('defaults follow the seed (0.5 s, 0.7, 0.2)', () => {
+  it('defaults follow the thesis (0.5 s, 0.7, 0.2)', () => {
     expect(defaultTimingOptions()).toEqual({
       handPeriodS: 0.5,
       dwellRatio: 0.7,

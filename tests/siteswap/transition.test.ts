@@ -1,5 +1,5 @@
 // Transitions: replayed beat by beat on the landing state (an implementation independent of the
-// search), known cases from the seed (Fig. 11) and the cascade/shower, and shortest-ness checked
+// search), known cases from the thesis (Fig. 11) and the cascade/shower, and shortest-ness checked
 // by brute force on small cases.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -56,7 +56,7 @@ describe('known transitions', () => {
     expect(ok('3', '531').throws).toEqual([]);
     expect(ok('441', '3').throws).toEqual([]);
   });
-  it('seed Fig. 11: 2 -> 3 raises the two balls to 3s and the new ball arrives on beat 2', () => {
+  it('thesis Fig. 11: 2 -> 3 raises the two balls to 3s and the new ball arrives on beat 2', () => {
     const t = ok('2', '3');
     expect(t.throws).toEqual([
       { beat: 0, value: 3, event: 'throw' },

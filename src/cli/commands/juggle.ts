@@ -1,5 +1,5 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
-// [--seed N] [--json]`: runs the physics juggler headless and prints the verdict (DESIGN.md).
+// [--seed N] [--json]`: runs the physics juggler headless and prints the verdict (docs/design.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, or no learned policy could be loaded; 2 for bad arguments.
 import { readFile } from 'node:fs/promises';
@@ -24,9 +24,9 @@ tossed in or put away when the count changes).
   --seconds S        total simulated seconds (default 30, or --each x patterns)
   --each S           seconds per pattern when there are several (default 10)
   --wind A           horizontal wind on airborne balls, m/s² (+ = the juggler's left; default 0)
-  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the seed)
+  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the thesis)
   --controller C     learned (default; the ONNX policies in policies/) or reference (scripted)
-  --period S         hand period, s (default 0.5, seed Table 1)
+  --period S         hand period, s (default 0.5, thesis Table 1)
   --dwell R          dwell ratio (default 0.7)
   --seed N           world seed (default 0)
   --policies DIR     where catch.onnx/throw.onnx and their .json live (default policies)
