@@ -74,6 +74,8 @@ export interface OnnxPolicyOptions {
   expected: PolicyExpectation;
   /** wasm threads (default 1: deterministic and cheap for a 2-layer MLP). */
   numThreads?: number;
+  /** Where onnxruntime-web finds its wasm files, when not where it looks by default. */
+  wasmPaths?: string;
 }
 
 /** The reused input tensor of one batch size: `obs` is its data, filled before each run. */
@@ -109,6 +111,7 @@ export class OnnxPolicy implements Policy {
     const checked = checkPolicyMetadata(options.metadata, options.expected);
     if (!checked.ok) throw new PolicyLoadError(checked.message);
     ort.env.wasm.numThreads = options.numThreads ?? 1;
+    if (options.wasmPaths !== undefined) ort.env.wasm.wasmPaths = options.wasmPaths;
     let session: ort.InferenceSession;
     try {
       session = await ort.InferenceSession.create(options.modelBytes, {

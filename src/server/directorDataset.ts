@@ -7,7 +7,7 @@
 // each rows × width: obs, reference_action.
 import { parseArgs, UsageError } from '../cli/args';
 import { writeDatasetFile } from './datasetFile';
-import { loadLearnedPolicies } from '../cli/commands/juggle';
+import { loadPolicyFolder } from '../cli/policyFolder';
 import { createJugglerSession } from '../control/index';
 import type { Policy, PolicyRole } from '../control/policy';
 import { createReferencePolicies, type ReferencePolicy } from '../control/reference';
@@ -105,7 +105,7 @@ async function main(argv: string[]): Promise<number> {
   const windMax = flags['wind-max'] as number;
   if (!(windMax >= 0)) throw new UsageError('--wind-max must be >= 0', USAGE);
 
-  const loaded = await loadLearnedPolicies(String(flags.policies));
+  const loaded = await loadPolicyFolder(String(flags.policies));
   if (!loaded.ok) {
     process.stderr.write(`directorDataset: ${loaded.message}\n`);
     return 1;

@@ -1,10 +1,9 @@
-// Loads the learned catch and throw policies for the page: metadata JSON, then the .onnx bytes
-// with visible progress, then onnxruntime-web sessions. Any failure is a message, never a throw,
-// so the app keeps running on the reference controller.
-import type { Policy, PolicyRole } from '../control/policy';
-import { ACTION_SIZE } from '../env/actions';
-import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../env/observations';
-import { currentEnvSpec } from '../env/spec';
+// The page's side of loading the learned catch and throw policies: the files come by fetch, the
+// .onnx bytes with visible progress, and the shared loader (src/control/policyLoader.ts) checks
+// and starts them. Any failure is a message, never a throw, so the app keeps running on the
+// reference controller.
+import type { PolicyRole } from '../control/policy';
+import { loadPolicyPair, POLICY_ROLES } from '../control/policyLoader';
 import { fetchBytes } from './fetchProgress';
 import type { Controller } from './jugglerFactory';
 
@@ -16,25 +15,18 @@ export interface PolicyProgress {
 
 export type LoadResult = { ok: true; controller: Controller } | { ok: false; message: string };
 
-const ROLES: readonly PolicyRole[] = ['catch', 'throw'];
-
 /**
  * Set by the library build (vite.lib.config.ts) to the folder, relative to the script, holding
  * onnxruntime-web's wasm files; undefined in the app build, which bundles them.
  */
 declare const __CASCADE_ORT_WASM_DIR__: string | undefined;
 
-async function pointOrtAtWasm(): Promise<void> {
-  if (typeof __CASCADE_ORT_WASM_DIR__ !== 'string') return;
-  const ort = await import('onnxruntime-web');
-  ort.env.wasm.wasmPaths = new URL(__CASCADE_ORT_WASM_DIR__, import.meta.url).href;
+function ortWasmPaths(): string | undefined {
+  if (typeof __CASCADE_ORT_WASM_DIR__ !== 'string') return undefined;
+  return new URL(__CASCADE_ORT_WASM_DIR__, import.meta.url).href;
 }
 
-function errorText(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
-}
-
-/** Fetch and check `<base><role>.json` (it must be an object); null with a message otherwise. */
+/** Fetch and check `<base><role>.json` (it must be an object); rejects with a message otherwise. */
 async function fetchMeta(base: string, role: PolicyRole): Promise<unknown> {
   const url = `${base}${role}.json`;
   const bytes = await fetchBytes(url, () => {});
@@ -77,7 +69,6 @@ export async function loadLearnedController(
   /** Read `<base>manifest.json` first (true where the app's Vite plugin wrote one). */
   useManifest = true,
 ): Promise<LoadResult> {
-  const policies: Partial<Record<PolicyRole, Policy>> = {};
   const loaded: Record<PolicyRole, number> = { catch: 0, throw: 0 };
   const total: Record<PolicyRole, number> = { catch: 0, throw: 0 };
   const report = (role: PolicyRole): void => {
@@ -93,7 +84,7 @@ export async function loadLearnedController(
   };
   const manifest = useManifest ? await fetchManifest(base) : null;
   if (manifest) {
-    const missing = ROLES.flatMap((r) => [`${r}.onnx`, `${r}.json`]).filter(
+    const missing = POLICY_ROLES.flatMap((r) => [`${r}.onnx`, `${r}.json`]).filter(
       (f) => !manifest.has(f),
     );
     if (missing.length > 0)
@@ -104,41 +95,20 @@ export async function loadLearnedController(
         } not in this build (train and export them: docs/training.md).`,
       };
   }
-  try {
-    await Promise.all(
-      ROLES.map(async (role) => {
-        const meta = await fetchMeta(base, role);
-        const url = `${base}${role}.onnx`;
-        const bytes = await fetchBytes(url, (l, t) => {
-          loaded[role] = l;
-          total[role] = t || l;
-          report(role);
-        });
-        try {
-          // Loaded on demand: onnxruntime-web and its wasm stay out of the first page load.
-          await pointOrtAtWasm();
-          const { OnnxPolicy } = await import('../control/onnxPolicy');
-          policies[role] = await OnnxPolicy.create({
-            modelBytes: bytes,
-            metadata: meta,
-            expected: {
-              role,
-              envSpecHash: currentEnvSpec().sha256,
-              obsSize: role === 'catch' ? CATCH_OBS_SIZE : THROW_OBS_SIZE,
-              actionSize: ACTION_SIZE,
-            },
-          });
-        } catch (e) {
-          throw new Error(`${url} could not be used: ${errorText(e)}`);
-        }
-      }),
-    );
-  } catch (e) {
-    return { ok: false, message: `Learned policies not loaded: ${errorText(e)}.` };
-  }
+  const result = await loadPolicyPair({
+    async read(role) {
+      const metadata = await fetchMeta(base, role);
+      const modelBytes = await fetchBytes(`${base}${role}.onnx`, (l, t) => {
+        loaded[role] = l;
+        total[role] = t || l;
+        report(role);
+      });
+      return { metadata, modelBytes };
+    },
+    modelName: (role) => `${base}${role}.onnx`,
+    wasmPaths: ortWasmPaths(),
+  });
+  if (!result.ok) return { ok: false, message: `Learned policies not loaded: ${result.message}.` };
   onProgress({ fraction: 1, label: 'policies ready' });
-  return {
-    ok: true,
-    controller: { kind: 'learned', policies: { catch: policies.catch!, throw: policies.throw! } },
-  };
+  return { ok: true, controller: { kind: 'learned', policies: result.policies } };
 }

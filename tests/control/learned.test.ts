@@ -3,13 +3,13 @@
 import { existsSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { judgeJuggle } from '../../src/control/verdictRun';
-import { loadLearnedPolicies } from '../../src/cli/commands/juggle';
+import { loadPolicyFolder } from '../../src/cli/policyFolder';
 
 const HAVE_POLICIES = existsSync('policies/catch.onnx') && existsSync('policies/throw.onnx');
 
 describe.skipIf(!HAVE_POLICIES)('learned policies in the full scene', () => {
   it.each(['3', '531'])('sustain %s for 20 s without a drop', async (pattern) => {
-    const loaded = await loadLearnedPolicies('policies');
+    const loaded = await loadPolicyFolder('policies');
     if (!loaded.ok) throw new Error(loaded.message);
     const r = await judgeJuggle({
       patterns: [pattern],

@@ -5,7 +5,8 @@ import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { createEnv, currentEnvSpec, type EnvName } from '../../env';
 import type { Env } from '../../env/types';
-import { OnnxPolicy, PolicyLoadError } from '../../control/onnxPolicy';
+import { PolicyLoadError, type OnnxPolicy } from '../../control/onnxPolicy';
+import { createLearnedPolicy } from '../../control/policyLoader';
 import { createReferencePolicies } from '../../control/reference';
 import type { Policy } from '../../control/policy';
 import { parseArgs, printJsonLine, UsageError } from '../args';
@@ -199,18 +200,13 @@ export async function run(argv: string[]): Promise<number> {
     return 1;
   }
   const spec = currentEnvSpec();
-  const probe = createEnv(task);
   let policy: OnnxPolicy;
   try {
-    policy = await OnnxPolicy.create({
+    policy = await createLearnedPolicy({
+      role: task,
       modelBytes: new Uint8Array(readFileSync(modelPath)),
       metadata,
-      expected: {
-        role: task,
-        envSpecHash: spec.sha256,
-        obsSize: probe.obsSize,
-        actionSize: probe.actionSize,
-      },
+      envSpecHash: spec.sha256,
     });
   } catch (err) {
     if (err instanceof PolicyLoadError) {

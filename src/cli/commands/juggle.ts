@@ -1,20 +1,18 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
-// [--seed N] [--json]`: runs the physics juggler headless and prints the verdict (docs/design.md).
+// [--seed N] [--json]`: runs the physics juggler headless and prints the verdict (DESIGN.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, or no learned policy could be loaded; 2 for bad arguments.
-import { readFile } from 'node:fs/promises';
-import { join } from 'node:path';
 import { parseArgs, printJsonLine, UsageError } from '../args';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
-import type { Policy } from '../../control/policy';
 import { checkSessionOptions } from '../../control/index';
+import { loadReferencePolicies } from '../../control/policyLoader';
+import { loadPolicyFolder } from '../policyFolder';
 import {
   judgeJuggle,
   notationVerdict,
   type JuggleReport,
   type JuggleRequest,
 } from '../../control/verdictRun';
-import { CATCH_OBS_SIZE, THROW_OBS_SIZE, ACTION_SIZE, currentEnvSpec } from '../../env';
 
 const USAGE = `usage: npm run -s cli -- juggle PATTERN... [options]
 
@@ -24,9 +22,9 @@ tossed in or put away when the count changes).
   --seconds S        total simulated seconds (default 30, or --each x patterns)
   --each S           seconds per pattern when there are several (default 10)
   --wind A           horizontal wind on airborne balls, m/s² (+ = the juggler's left; default 0)
-  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the thesis)
+  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the seed)
   --controller C     learned (default; the ONNX policies in policies/) or reference (scripted)
-  --period S         hand period, s (default 0.5, thesis Table 1)
+  --period S         hand period, s (default 0.5, seed Table 1)
   --dwell R          dwell ratio (default 0.7)
   --seed N           world seed (default 0)
   --policies DIR     where catch.onnx/throw.onnx and their .json live (default policies)
@@ -40,72 +38,9 @@ tossed in or put away when the count changes).
   --json             one JSON object per line on stdout, nothing else there
 Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy, 2 bad arguments.`;
 
-export type PolicyPair = { catch: Policy; throw: Policy };
-
-/** Loads the learned catch and throw policies from `dir`, or says clearly why not. */
-export async function loadLearnedPolicies(
-  dir: string,
-): Promise<{ ok: true; policies: PolicyPair } | { ok: false; message: string }> {
-  const envSpecHash = currentEnvSpec().sha256;
-  const out: Partial<PolicyPair> = {};
-  for (const role of ['catch', 'throw'] as const) {
-    let bytes: Uint8Array;
-    let metadata: unknown;
-    const onnxPath = join(dir, `${role}.onnx`);
-    const jsonPath = join(dir, `${role}.json`);
-    try {
-      bytes = new Uint8Array(await readFile(onnxPath));
-    } catch {
-      return { ok: false, message: `no learned ${role} policy: ${onnxPath} is missing` };
-    }
-    try {
-      metadata = JSON.parse(await readFile(jsonPath, 'utf8'));
-    } catch (e) {
-      return {
-        ok: false,
-        message: `no usable metadata for the ${role} policy: ${jsonPath}: ${(e as Error).message}`,
-      };
-    }
-    try {
-      const { OnnxPolicy } = await import('../../control/onnxPolicy');
-      out[role] = await OnnxPolicy.create({
-        modelBytes: bytes,
-        metadata,
-        expected: {
-          role,
-          envSpecHash,
-          obsSize: role === 'catch' ? CATCH_OBS_SIZE : THROW_OBS_SIZE,
-          actionSize: ACTION_SIZE,
-        },
-      });
-    } catch (e) {
-      return { ok: false, message: (e as Error).message };
-    }
-  }
-  return { ok: true, policies: out as PolicyPair };
-}
-
-/** The scripted reference controller (src/control/reference*.ts) as a catch/throw pair. */
-export async function loadReferencePolicies(): Promise<
-  { ok: true; policies: PolicyPair } | { ok: false; message: string }
-> {
-  try {
-    const mod = (await import('../../control/reference')) as unknown as {
-      createReferencePolicies?: () => PolicyPair;
-    };
-    if (typeof mod.createReferencePolicies !== 'function')
-      return {
-        ok: false,
-        message: 'the reference controller does not export createReferencePolicies',
-      };
-    return { ok: true, policies: mod.createReferencePolicies() };
-  } catch (e) {
-    return {
-      ok: false,
-      message: `the reference controller cannot be loaded: ${(e as Error).message}`,
-    };
-  }
-}
+// Kept for src/cli/commands/bench.ts, which loads its policies through this module.
+export { loadPolicyFolder as loadLearnedPolicies } from '../policyFolder';
+export { loadReferencePolicies, type PolicyPair } from '../../control/policyLoader';
 
 function humanReport(r: JuggleReport): string {
   const lines = [
@@ -216,8 +151,8 @@ export async function run(argv: string[]): Promise<number> {
   }
   const loaded =
     controller === 'learned'
-      ? await loadLearnedPolicies(String(flags.policies))
-      : await loadReferencePolicies();
+      ? await loadPolicyFolder(String(flags.policies))
+      : loadReferencePolicies();
   if (!loaded.ok) {
     const message =
       controller === 'learned'

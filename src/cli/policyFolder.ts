@@ -1,0 +1,29 @@
+// The learned policies from a folder on disk (`policies/` unless told otherwise), for the command
+// line and the server's data tools: Node's fs reads the files, src/control/policyLoader.ts does
+// the rest.
+import { readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+import { loadPolicyPair, type PolicyPairResult } from '../control/policyLoader';
+
+/** Loads `<dir>/catch.onnx`, `<dir>/throw.onnx` and their `.json`, or says which file is wrong. */
+export function loadPolicyFolder(dir: string): Promise<PolicyPairResult> {
+  return loadPolicyPair({
+    async read(role) {
+      const onnxPath = join(dir, `${role}.onnx`);
+      const jsonPath = join(dir, `${role}.json`);
+      let modelBytes: Uint8Array;
+      try {
+        modelBytes = new Uint8Array(await readFile(onnxPath));
+      } catch {
+        throw new Error(`no learned ${role} policy: ${onnxPath} is missing`);
+      }
+      try {
+        return { modelBytes, metadata: JSON.parse(await readFile(jsonPath, 'utf8')) as unknown };
+      } catch (e) {
+        throw new Error(
+          `no usable metadata for the ${role} policy: ${jsonPath}: ${(e as Error).message}`,
+        );
+      }
+    },
+  });
+}
