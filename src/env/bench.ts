@@ -1,7 +1,7 @@
 // Speed benchmark of the envs: one CatchEnv / ThrowEnv step (one arm, one ball, observation and
 // reward included), medians over chunks; the env server adds its protocol on top of this.
 import { clock, quantile } from '../sim/bench';
-import { mulberry32 } from '../sim/world';
+import { mulberry32 } from '../sim/random';
 import { CatchEnv } from './catchEnv';
 import { ThrowEnv } from './throwEnv';
 

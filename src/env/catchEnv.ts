@@ -37,7 +37,8 @@
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
-import { createWorld, mulberry32, type JugglerWorld } from '../sim/world';
+import { mulberry32 } from '../sim/random';
+import { createWorld, type JugglerWorld } from '../sim/world';
 import { applyAction, ACTION_SIZE } from './actions';
 import { medialSign } from './frames';
 import { descendingCrossing } from './intercept';

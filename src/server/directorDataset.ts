@@ -12,7 +12,7 @@ import { createJugglerSession } from '../control/index';
 import type { Policy, PolicyRole } from '../control/policy';
 import { createReferencePolicies, type ReferencePolicy } from '../control/reference';
 import { generatePatterns } from '../siteswap/generate';
-import { mulberry32 } from '../sim/world';
+import { mulberry32 } from '../sim/random';
 
 const USAGE = `usage: npx tsx src/server/directorDataset.ts --out-catch FILE [--out-throw FILE] [options]
 

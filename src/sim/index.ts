@@ -26,7 +26,9 @@ export {
  * - time: step() (one 10 ms control step) / timeS / stepCount / reset(pose) / setWind / wind;
  * - output: drainEvents (catch, release, drop, nan) / faulted / fault / snapshot(reuse) / stateHash.
  */
-export { createWorld, JugglerWorld, mulberry32, type WorldOptions } from './world';
+export { createWorld, JugglerWorld, type WorldOptions } from './world';
+/** The one seeded random module: mulberry32 and the draws made from it. */
+export { mulberry32, normal, signedUnit, uniform, type Rng } from './random';
 /** Events recorded by `step()` and `releaseBall()`: catch, release, drop, nan. */
 export type { WorldEvent, WorldEventKind } from './events';
 /** Arm-frame planar kinematics (palm position, Jacobian, analytic IK). */

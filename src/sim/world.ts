@@ -4,6 +4,7 @@ import { World, Vec2, RevoluteJoint, type Body } from 'planck';
 import { JOINT_COUNT, validateJugglerDef, type ArmId, type JugglerDef } from './def';
 import type { WorldEvent } from './events';
 import { armLengths, type ArmLengths } from './kinematics';
+import { mulberry32 } from './random';
 import {
   BALL_AIRBORNE,
   BALL_DROPPED,
@@ -42,18 +43,6 @@ interface ArmState {
   heldBall: number;
   /** Palm position at the start of the current step (for swept catch checks). */
   palmStart: Float64Array;
-}
-
-/** Mulberry32: a small deterministic PRNG returning floats in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 /** The simulated juggler and its balls. Create with `createWorld`. */
