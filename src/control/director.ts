@@ -115,7 +115,8 @@ export class Director implements JugglerSession {
   private readonly world: DirectorWorld;
   private readonly policies: { catch: Policy; throw: Policy };
   private readonly notation: DirectorNotation;
-  private readonly clock: BeatClock;
+  /** Beats <-> seconds; beat 0 one dwell after the start. */
+  readonly clock: BeatClock;
   private readonly plan: ThrowPlan;
   private readonly maxQueuedEvents: number;
   private pattern: Pattern;
@@ -742,8 +743,9 @@ export class Director implements JugglerSession {
     return { ok: true };
   }
 
-  setPattern(text: string): { ok: true } | { ok: false; message: string } {
-    const r = this.notation.parse(text);
+  setPattern(pattern: Pattern | string): { ok: true } | { ok: false; message: string } {
+    if (typeof pattern !== 'string') return this.switchTo(pattern, 'pattern switch');
+    const r = this.notation.parse(pattern);
     if (!r.ok) return r;
     return this.switchTo(r.pattern, 'pattern switch');
   }

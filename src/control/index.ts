@@ -5,6 +5,7 @@ import { defaultJugglerDef, type JugglerDef } from '../sim';
 import { Director } from './director';
 import { createDirectorNotation } from './directorNotation';
 import { PlanckDirectorWorld } from './directorPlanckWorld';
+import type { Pattern } from '../siteswap/types';
 import type { Policy } from './policy';
 import type { JugglerSession, SessionOptions } from './session';
 import { unsupportedReason } from './verdict';
@@ -20,8 +21,8 @@ export function defaultSessionOptions(): SessionOptions {
 }
 
 export interface CreateSessionArgs {
-  /** Siteswap text, as typed. */
-  pattern: string;
+  /** A parsed pattern, or siteswap text (parsed here, with the director's messages). */
+  pattern: Pattern | string;
   options?: Partial<SessionOptions>;
   policies: { catch: Policy; throw: Policy };
   /** The body; defaults to `defaultJugglerDef()`. */
@@ -53,7 +54,10 @@ export function createJugglerSession(
   const bad = checkSessionOptions(options);
   if (bad) return { ok: false, message: bad };
   const notation = createDirectorNotation(options);
-  const parsed = notation.parse(args.pattern);
+  const parsed =
+    typeof args.pattern === 'string'
+      ? notation.parse(args.pattern)
+      : { ok: true as const, pattern: args.pattern };
   if (!parsed.ok) return parsed;
   const why = unsupportedReason(parsed.pattern);
   if (why) return { ok: false, message: why };

@@ -1,6 +1,8 @@
 // The JugglerSession facade: what entry points (CLI juggle, web app, embed) drive.
 // It owns the world, the director and the two policies; the director implements it.
 import type { SceneSnapshot } from '../sim/snapshot';
+import type { Pattern } from '../siteswap/types';
+import type { BeatClock } from './directorClock';
 
 export interface SessionOptions {
   /** Hand period in seconds (thesis Table 1: 0.5). */
@@ -43,14 +45,21 @@ export interface SessionEvent {
 }
 
 export interface JugglerSession {
+  /** The director's beat clock: beat 0's time and the beat length, s. */
+  readonly clock: BeatClock;
   /** Advance one 10 ms control step (physics + both policies + director). */
   step(): Promise<void>;
   snapshot(): SceneSnapshot;
   stats(): SessionStats;
   /** Events since the last call (drained). */
   drainEvents(): SessionEvent[];
-  /** Switch pattern while juggling (transition throws); returns a message on refusal. */
-  setPattern(pattern: string): { ok: true } | { ok: false; message: string };
+  /** The pattern now juggled (the target of the last switch, or of an added or removed ball). */
+  currentPattern(): Pattern;
+  /**
+   * Switch pattern while juggling (transition throws); returns a message on refusal. Text is
+   * parsed here, with the director's messages for bad notation.
+   */
+  setPattern(pattern: Pattern | string): { ok: true } | { ok: false; message: string };
   setWind(windMps2: number): void;
   addBall(): { ok: true } | { ok: false; message: string };
   removeBall(): { ok: true } | { ok: false; message: string };

@@ -5,6 +5,7 @@ import { airTimeS, ballisticVelocity } from '../sim/ballistics';
 import type { ArmId, ArmPoint, JugglerDef } from '../sim/def';
 import { armLengths, jointSpeedsForPalmVelocity, solvePalmIk } from '../sim/kinematics';
 import { NEUTRAL_HAND_ANGLE_RAD } from '../sim/pose';
+import { uniform, type Rng } from '../sim/random';
 
 export interface TaskDistribution {
   /** Throw values to draw from (beats); a 1 is a quick hand-to-hand pass, a 2 a low same-hand toss. */
@@ -101,12 +102,6 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   if (!(t.shortDwellFraction >= 0 && t.shortDwellFraction <= 1))
     out.push(`task.shortDwellFraction must be in [0, 1], got ${t.shortDwellFraction}`);
   return out;
-}
-
-export type Rng = () => number;
-
-function uniform(rng: Rng, lo: number, hi: number): number {
-  return lo + (hi - lo) * rng();
 }
 
 function pickValue(rng: Rng, t: TaskDistribution): number {

@@ -7,6 +7,7 @@ import { parseArgs, UsageError } from '../cli/args';
 import { writeDatasetFile } from './datasetFile';
 import { createEnv, type EnvName } from '../env';
 import { createReferencePolicies } from '../control/reference';
+import { mulberry32, normal } from '../sim/random';
 
 const USAGE = `usage: npx tsx src/server/referenceDataset.ts --env catch|throw --out FILE [--episodes N] [--seed S] [--noise SIGMA]
 
@@ -15,19 +16,6 @@ const USAGE = `usage: npx tsx src/server/referenceDataset.ts --env catch|throw -
   --noise SIGMA  Gaussian noise added to the executed action in half of the episodes (default 0.1),
                  so the data covers states slightly off the reference's own path (DART-style);
                  the label is always the reference's clean action`;
-
-/** Box-Muller normal deviates from a small seeded PRNG (mulberry32). */
-function makeNormal(seed: number): () => number {
-  let a = seed >>> 0;
-  const uniform = (): number => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-  return () => Math.sqrt(-2 * Math.log(1 - uniform())) * Math.cos(2 * Math.PI * uniform());
-}
 
 function main(argv: string[]): number {
   const { flags } = parseArgs(
@@ -56,7 +44,7 @@ function main(argv: string[]): number {
   const policy = createReferencePolicies()[name as EnvName];
   const d = env.obsSize;
   const k = env.actionSize;
-  const normal = makeNormal(seed + 1);
+  const noiseRng = mulberry32(seed + 1);
   const cols = {
     obs: [] as number[],
     action: [] as number[],
@@ -76,7 +64,7 @@ function main(argv: string[]): number {
       const label = policy.actSync(obs, 1);
       const action = new Float32Array(k);
       for (let j = 0; j < k; j++)
-        action[j] = Math.max(-1, Math.min(1, label[j] + (sigma > 0 ? sigma * normal() : 0)));
+        action[j] = Math.max(-1, Math.min(1, label[j] + (sigma > 0 ? sigma * normal(noiseRng) : 0)));
       const r = env.step(action);
       cols.obs.push(...obs);
       cols.action.push(...action);

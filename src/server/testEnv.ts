@@ -1,6 +1,7 @@
 // A tiny point-reaching env served as `test-reach`: lets the server, the trainer and the parity
 // tests run end to end without the planck juggler. Not a juggling task; never shipped as a policy.
 import type { Env, EnvResetOptions, EnvStepResult, SpaceSpec } from '../env/types';
+import { mulberry32, signedUnit, type Rng } from '../sim/random';
 
 /** Control step, seconds (the same 10 ms as the juggler). */
 const REACH_DT_S = 0.01;
@@ -24,36 +25,24 @@ export const TEST_REACH_ACTION: SpaceSpec = {
   high: [1, 1],
 };
 
-/** mulberry32: a small deterministic PRNG, uniform in [0, 1). */
-function makeRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
 export class TestReachEnv implements Env {
   readonly name = 'test-reach';
   readonly obsSize = 4;
   readonly actionSize = 2;
-  private random: () => number;
+  private random: Rng;
   private hand = [0, 0];
   private target = [0, 0];
   private steps = 0;
 
   constructor(seed = 0) {
-    this.random = makeRandom(seed);
+    this.random = mulberry32(seed);
   }
 
   reset(options?: EnvResetOptions): { obs: Float32Array; info: Record<string, number> } {
-    if (options?.seed !== undefined) this.random = makeRandom(options.seed);
+    if (options?.seed !== undefined) this.random = mulberry32(options.seed);
     const w = REACH_HALF_WIDTH_M;
-    this.hand = [(this.random() * 2 - 1) * w, (this.random() * 2 - 1) * w];
-    this.target = [(this.random() * 2 - 1) * w, (this.random() * 2 - 1) * w];
+    this.hand = [signedUnit(this.random) * w, signedUnit(this.random) * w];
+    this.target = [signedUnit(this.random) * w, signedUnit(this.random) * w];
     this.steps = 0;
     return { obs: this.observe(), info: {} };
   }

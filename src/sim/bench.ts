@@ -2,7 +2,8 @@
 // whole scene (two arms, 7 balls). Medians; never used in tests. Env steps: src/env/bench.ts.
 import { defaultJugglerDef } from './def';
 import { readyPose } from './pose';
-import { createWorld, mulberry32, type JugglerWorld } from './world';
+import { mulberry32 } from './random';
+import { createWorld, type JugglerWorld } from './world';
 
 export interface PhysicsBench {
   /** Median µs of one 10 ms control step of the full scene: two arms, 7 balls (2 held). */

@@ -2,6 +2,7 @@
 // exercise the learned-policy path (fetch, onnxruntime-web wasm, session steps) without trained
 // policies: `action = tanh(obs · W)`, or an MLP of the thesis's size (512, 256 ReLU, tanh out).
 // Written as ONNX protobuf by hand: ModelProto → GraphProto (MatMul, Add, Relu, Tanh).
+import { mulberry32, signedUnit } from '../../src/sim/random';
 
 /** Protobuf writer for the few field kinds ONNX needs. */
 class Pb {
@@ -59,16 +60,8 @@ function valueInfo(name: string, dims: (number | string)[]): Pb {
 
 /** Deterministic weights in [-scale, scale] (mulberry32). */
 function weights(count: number, seed: number, scale: number): Float32Array {
-  let a = seed >>> 0;
-  const out = new Float32Array(count);
-  for (let i = 0; i < count; i++) {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    out[i] = ((((t ^ (t >>> 14)) >>> 0) / 4294967296) * 2 - 1) * scale;
-  }
-  return out;
+  const rng = mulberry32(seed);
+  return Float32Array.from({ length: count }, () => signedUnit(rng) * scale);
 }
 
 function initializer(name: string, dims: number[], data: Float32Array): Pb {
