@@ -64,7 +64,10 @@ function main(argv: string[]): number {
       const label = policy.actSync(obs, 1);
       const action = new Float32Array(k);
       for (let j = 0; j < k; j++)
-        action[j] = Math.max(-1, Math.min(1, label[j] + (sigma > 0 ? sigma * normal(noiseRng) : 0)));
+        action[j] = Math.max(
+          -1,
+          Math.min(1, label[j] + (sigma > 0 ? sigma * normal(noiseRng) : 0)),
+        );
       const r = env.step(action);
       cols.obs.push(...obs);
       cols.action.push(...action);
