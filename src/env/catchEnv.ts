@@ -34,6 +34,9 @@
  *
  * ## Versions
  * catch-v1: first version (this file).
+ * catch-v2: an episode truncated at `maxSteps` without a catch pays the miss (−w2), as a ball
+ *   that left the arm's reach does; new weight `height` (−w·|p̄_y − p_y| on a catch, default 0).
+ *   Unknown config keys and non-numeric weights are refused.
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -43,17 +46,27 @@ import { applyAction, ACTION_SIZE } from './actions';
 import { medialSign } from './frames';
 import { descendingCrossing } from './intercept';
 import { buildCatchObservation, CATCH_OBS_SIZE } from './observations';
-import { defaultCatchRewardWeights, effortCost, type CatchRewardWeights } from './rewards';
+import {
+  defaultCatchRewardWeights,
+  effortCost,
+  rewardWeightProblems,
+  type CatchRewardWeights,
+} from './rewards';
+import { configKeyProblems } from './configCheck';
 import {
   resolveTaskDistribution,
   sampleCatchTask,
+  taskKeyProblems,
   validateTaskDistribution,
   type CatchTask,
   type TaskDistribution,
 } from './tasks';
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
-export const CATCH_ENV_VERSION = 'catch-v1';
+export const CATCH_ENV_VERSION = 'catch-v2';
+
+/** The keys a catch env config may have. */
+const CATCH_CONFIG_KEYS = ['def', 'task', 'rewards', 'maxSteps', 'seed'];
 
 /** A ball this far below the shoulder (m) is out of the arm's reach (palm reach is 0.66 m). */
 const OUT_OF_REACH_BELOW_M = -0.75;
@@ -91,8 +104,18 @@ export class CatchEnv implements Env {
 
   constructor(config: CatchEnvConfig = {}) {
     this.def = config.def ?? defaultJugglerDef();
+    const problems = [
+      ...configKeyProblems(config, CATCH_CONFIG_KEYS),
+      ...taskKeyProblems(config.task),
+      ...rewardWeightProblems(config.rewards, defaultCatchRewardWeights(), 'rewards'),
+    ];
+    if (
+      config.maxSteps !== undefined &&
+      !(Number.isInteger(config.maxSteps) && config.maxSteps > 0)
+    )
+      problems.push(`maxSteps must be a positive integer, got ${JSON.stringify(config.maxSteps)}`);
     this.task = resolveTaskDistribution(config.task);
-    const problems = validateTaskDistribution(this.task);
+    if (problems.length === 0) problems.push(...validateTaskDistribution(this.task));
     if (problems.length > 0) throw new Error(`invalid catch env config: ${problems.join('; ')}`);
     this.weights = { ...defaultCatchRewardWeights(), ...config.rewards };
     this.maxSteps = config.maxSteps ?? 150;
@@ -163,7 +186,7 @@ export class CatchEnv implements Env {
       if (e.kind === 'catch' && e.ball === this.ball) {
         const palmY = e.y - w.getShoulder(0).y;
         const err = Math.abs(def.catchPoint.y - palmY);
-        reward += this.weights.catch * -Math.min(1, err);
+        reward += this.weights.catch * -Math.min(1, err) - this.weights.height * err;
         info.caught = true;
         info.catchHeightErrorM = err;
         terminated = true;
@@ -186,11 +209,12 @@ export class CatchEnv implements Env {
       else if (this.weights.intercept !== 0)
         reward -= this.weights.intercept * this.interceptDistance();
     }
-    if (terminated && info.caught !== true) {
+    const truncated = !terminated && this.steps >= this.maxSteps;
+    // A ball still uncaught at the time limit is a miss too (catch-v2).
+    if ((terminated || truncated) && info.caught !== true) {
       reward -= this.weights.catch;
       info.missed = true;
     }
-    const truncated = !terminated && this.steps >= this.maxSteps;
     this.done = terminated || truncated;
     info.steps = this.steps;
     const obs = new Float32Array(this.obsSize);

@@ -12,6 +12,12 @@ export interface CatchRewardWeights {
    * the intercept is where the ball's path crosses the catching line. Thesis 2D: 0 (off).
    */
   intercept: number;
+  /**
+   * Extra weight on the catch height: −w·|p̄_y − p_y| (m) on a catch, so that a clean catch at
+   * the catching line scores clearly above a sloppy one (R_catch alone separates 2 cm from 0 cm
+   * by 0.02 against 1 for a miss). Thesis: 0 (off).
+   */
+  height: number;
 }
 
 /** Throw reward R = w3·R_effort + w4·R_position + w5·R_velocity. */
@@ -22,14 +28,23 @@ export interface ThrowRewardWeights {
   position: number;
   /** w5: weight of −‖v̄ − v‖² ((m/s)²) at release. Thesis: 1.4. */
   velocity: number;
+  /**
+   * Weight of −ln(1 + e / RELATIVE_ERROR_SCALE) at release, e the relative release-velocity error
+   * ‖v̄ − v‖ / ‖v̄‖: steep near e = 0, so the last percent of precision still pays, and bounded
+   * for wild throws. Thesis: 0 (off).
+   */
+  logVelocity: number;
 }
 
+/** e at which the log-velocity term has fallen to −ln 2 (2 % relative error). */
+export const RELATIVE_ERROR_SCALE = 0.02;
+
 export function defaultCatchRewardWeights(): CatchRewardWeights {
-  return { effort: 0.12, catch: 1.0, intercept: 0 };
+  return { effort: 0.12, catch: 1.0, intercept: 0, height: 0 };
 }
 
 export function defaultThrowRewardWeights(): ThrowRewardWeights {
-  return { effort: 0.29, position: 9.0, velocity: 1.4 };
+  return { effort: 0.29, position: 9.0, velocity: 1.4, logVelocity: 0 };
 }
 
 /** Σ_j |ω_t − ω_{t−1}| over the arm's joints (rad/s): the thesis's jerk penalty before weighting. */
@@ -37,4 +52,28 @@ export function effortCost(previousSpeeds: ArrayLike<number>, speeds: ArrayLike<
   let sum = 0;
   for (let k = 0; k < speeds.length; k++) sum += Math.abs(speeds[k] - previousSpeeds[k]);
   return sum;
+}
+
+/** −ln(1 + e / RELATIVE_ERROR_SCALE) for a relative release-velocity error e (before weighting). */
+export function logVelocityTerm(relativeError: number): number {
+  return -Math.log1p(relativeError / RELATIVE_ERROR_SCALE);
+}
+
+/**
+ * Problems with a partial reward-weight object from a config (unknown keys, non-finite numbers),
+ * each naming the key; empty when usable. A misspelled weight must not be silently ignored.
+ */
+export function rewardWeightProblems(given: unknown, defaults: object, where: string): string[] {
+  if (given === undefined) return [];
+  if (typeof given !== 'object' || given === null || Array.isArray(given))
+    return [`${where} must be an object of reward weights`];
+  const known = Object.keys(defaults);
+  const out: string[] = [];
+  for (const [key, value] of Object.entries(given)) {
+    if (!known.includes(key))
+      out.push(`${where}.${key} is not a reward weight (known: ${known.join(', ')})`);
+    else if (typeof value !== 'number' || !Number.isFinite(value))
+      out.push(`${where}.${key} must be a finite number, got ${JSON.stringify(value)}`);
+  }
+  return out;
 }

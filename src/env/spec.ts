@@ -1,5 +1,5 @@
-// The env spec: observation/action names and bounds, dt, versions, reward weights and the
-// juggler def, with a SHA-256 over all of it. Generated from the code; committed at
+// The env spec: observation/action names and bounds, dt, versions, reward weights, the default
+// task distribution and the juggler def, with a SHA-256 over all of it. Generated from the code; committed at
 // policies/env-spec.json (`npm run -s cli -- spec`); policies record the hash they trained on.
 import { defaultJugglerDef, type JugglerDef } from '../sim/def';
 import { actionSpace } from './actions';
@@ -7,6 +7,7 @@ import { CATCH_ENV_VERSION } from './catchEnv';
 import { catchObservationSpace, throwObservationSpace } from './observations';
 import { defaultCatchRewardWeights, defaultThrowRewardWeights } from './rewards';
 import { sha256Hex } from './sha256';
+import { defaultTaskDistribution, type TaskDistribution } from './tasks';
 import { THROW_ENV_VERSION } from './throwEnv';
 import type { SpaceSpec } from './types';
 
@@ -22,6 +23,11 @@ export interface EnvSpec {
   specFormat: 1;
   dtS: number;
   envs: { catch: EnvSpecEntry; throw: EnvSpecEntry };
+  /**
+   * The default episode distribution of both envs (src/env/tasks.ts): a policy trained on other
+   * episodes is stale even when the spaces and the body are unchanged.
+   */
+  taskDistribution: TaskDistribution;
   /** The physical def the envs simulate (changing the body changes the hash). */
   juggler: JugglerDef;
   /** SHA-256 (hex) of the JSON of every field above, in this order. */
@@ -47,6 +53,7 @@ export function currentEnvSpec(def: JugglerDef = defaultJugglerDef()): EnvSpec {
         rewardWeights: { ...defaultThrowRewardWeights() },
       },
     },
+    taskDistribution: defaultTaskDistribution(),
     juggler: def,
   };
   return { ...body, sha256: sha256Hex(JSON.stringify(body)) };

@@ -81,6 +81,17 @@ export function resolveTaskDistribution(partial: Partial<TaskDistribution> = {})
   return t;
 }
 
+/** Messages for keys of a partial distribution (from a config) that are not distribution fields. */
+export function taskKeyProblems(partial: unknown, where = 'task'): string[] {
+  if (partial === undefined) return [];
+  if (typeof partial !== 'object' || partial === null || Array.isArray(partial))
+    return [`${where} must be an object`];
+  const known = Object.keys(defaultTaskDistribution());
+  return Object.keys(partial)
+    .filter((k) => !known.includes(k))
+    .map((k) => `${where}.${k} is not a task distribution field (known: ${known.join(', ')})`);
+}
+
 /** Messages for a distribution that cannot be sampled; empty when usable. */
 export function validateTaskDistribution(t: TaskDistribution): string[] {
   const out: string[] = [];

@@ -30,6 +30,8 @@
  * throw-v1: first version (this file).
  * throw-v2: 15 % of the throws of value >= 3 start with only 0.10-0.20 s left, as a throw right
  *   after catching a 1 does in the juggler (src/env/tasks.ts shortDwellFraction).
+ *   Later, same episodes and default reward: new weight `logVelocity` (−w·ln(1 + e/0.02) at
+ *   release, default 0); unknown config keys and non-numeric weights are refused.
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -38,10 +40,18 @@ import { createWorld, type JugglerWorld } from '../sim/world';
 import { applyAction, ACTION_SIZE } from './actions';
 import { medialSign } from './frames';
 import { buildThrowObservation, THROW_OBS_SIZE } from './observations';
-import { defaultThrowRewardWeights, effortCost, type ThrowRewardWeights } from './rewards';
+import { configKeyProblems } from './configCheck';
+import {
+  defaultThrowRewardWeights,
+  effortCost,
+  logVelocityTerm,
+  rewardWeightProblems,
+  type ThrowRewardWeights,
+} from './rewards';
 import {
   resolveTaskDistribution,
   sampleThrowTask,
+  taskKeyProblems,
   validateTaskDistribution,
   type TaskDistribution,
   type ThrowTask,
@@ -49,6 +59,9 @@ import {
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
 export const THROW_ENV_VERSION = 'throw-v2';
+
+/** The keys a throw env config may have (maxSteps is accepted and unused: one config serves both). */
+const THROW_CONFIG_KEYS = ['def', 'task', 'rewards', 'maxSteps', 'seed'];
 
 export interface ThrowEnvConfig {
   def?: JugglerDef;
@@ -77,8 +90,13 @@ export class ThrowEnv implements Env {
 
   constructor(config: ThrowEnvConfig = {}) {
     this.def = config.def ?? defaultJugglerDef();
+    const problems = [
+      ...configKeyProblems(config, THROW_CONFIG_KEYS),
+      ...taskKeyProblems(config.task),
+      ...rewardWeightProblems(config.rewards, defaultThrowRewardWeights(), 'rewards'),
+    ];
     this.task = resolveTaskDistribution(config.task);
-    const problems = validateTaskDistribution(this.task);
+    if (problems.length === 0) problems.push(...validateTaskDistribution(this.task));
     if (problems.length > 0) throw new Error(`invalid throw env config: ${problems.join('; ')}`);
     this.weights = { ...defaultThrowRewardWeights(), ...config.rewards };
     this.rng = mulberry32(config.seed ?? 0);
@@ -174,11 +192,14 @@ export class ThrowEnv implements Env {
       const dpy = def.throwPoint.y - py;
       const posErr2 = dpx * dpx + dpy * dpy;
       const velErr2 = dvx * dvx + dvy * dvy;
-      reward += -this.weights.position * posErr2 - this.weights.velocity * velErr2;
       const speedWanted = Math.hypot(this.wanted[0], this.wanted[1]);
+      const relativeError = Math.sqrt(velErr2) / Math.max(1e-9, speedWanted);
+      reward += -this.weights.position * posErr2 - this.weights.velocity * velErr2;
+      if (this.weights.logVelocity !== 0)
+        reward += this.weights.logVelocity * logVelocityTerm(relativeError);
       info.positionErrorM = Math.sqrt(posErr2);
       info.velocityErrorMps = Math.sqrt(velErr2);
-      info.relativeVelocityError = Math.sqrt(velErr2) / Math.max(1e-9, speedWanted);
+      info.relativeVelocityError = relativeError;
       info.releaseVx = vx;
       info.releaseVy = vy;
     }

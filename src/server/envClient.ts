@@ -30,6 +30,8 @@ export interface EnvServerOptions {
   numEnvs: number;
   seed?: number;
   config?: Record<string, unknown>;
+  /** Start the server with --no-reference: it refuses reference-action requests. */
+  refuseReference?: boolean;
 }
 
 /** The server answered with an error frame (the message says what and where). */
@@ -83,6 +85,7 @@ export class EnvServerClient {
       String(options.seed ?? 0),
       '--config',
       JSON.stringify(options.config ?? {}),
+      ...(options.refuseReference ? ['--no-reference'] : []),
     ];
     const child = spawn(process.execPath, args, { stdio: ['pipe', 'pipe', 'pipe'] });
     const client = new EnvServerClient(child, options.numEnvs);

@@ -14,7 +14,8 @@ Hosts N environments speaking the binary protocol of docs/env-server.md on stdin
   --env NAME     environment to host (catch, throw, test-reach)
   --envs N       number of environments (default 1, at most 4096)
   --seed S       base seed; env i is created with seed S + i (default 0)
-  --config JSON  env config object passed to every env (default {})`;
+  --config JSON  env config object passed to every env (default {})
+  --no-reference refuse reference-action requests (op 5): a run that learns from the reward alone`;
 
 const MAX_ENVS = 4096;
 
@@ -69,6 +70,7 @@ async function main(argv: string[]): Promise<number> {
           type: 'number',
           removed: 'the envs step on one thread (docs/env-server.md, "One thread")',
         },
+        'no-reference': { type: 'boolean' },
         help: { type: 'boolean' },
       },
       USAGE,
@@ -113,7 +115,15 @@ async function main(argv: string[]): Promise<number> {
     return fail(`cannot create env "${flags.env}": ${(err as Error).message}`);
   }
   process.stdin.on('close', () => batch.close());
-  serve(new EnvServerCore(flags.env, batch, found.kind.spec, found.kind.reference));
+  serve(
+    new EnvServerCore(
+      flags.env,
+      batch,
+      found.kind.spec,
+      found.kind.reference,
+      flags['no-reference'] === true,
+    ),
+  );
   return 0;
 }
 

@@ -28,6 +28,8 @@ export class EnvServerCore {
     readonly batch: EnvBatch,
     readonly envSpec: Record<string, unknown>,
     private readonly referenceActions?: (obs: Float32Array, batch: number) => Float32Array,
+    /** Refuse reference-action requests (`--no-reference`): an RL run must learn without them. */
+    private readonly refuseReference = false,
   ) {
     this.numEnvs = batch.numEnvs;
     this.obsSize = batch.obsSize;
@@ -74,6 +76,7 @@ export class EnvServerCore {
       actionSize: this.actionSize,
       autoReset: true,
       envSpec: this.envSpec,
+      referenceRefused: this.refuseReference,
     };
     return encodeFrame(OP_SPEC, Buffer.from(JSON.stringify(spec), 'utf8'));
   }
@@ -111,6 +114,10 @@ export class EnvServerCore {
   }
 
   private reference(body: Buffer): Buffer {
+    if (this.refuseReference)
+      throw new RequestError(
+        'reference: refused, this server was started with --no-reference (reinforcement learning from the reward alone)',
+      );
     if (!this.referenceActions)
       throw new RequestError(`reference: env "${this.envName}" has no reference controller`);
     if (body.length < 4) throw new RequestError(`reference: body too short (${body.length} bytes)`);

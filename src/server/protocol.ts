@@ -34,6 +34,8 @@ export interface ServerSpec {
   actionSize: number;
   autoReset: true;
   envSpec: Record<string, unknown>;
+  /** True when the server refuses reference-action requests (started with --no-reference). */
+  referenceRefused: boolean;
 }
 
 /** Builds one frame: header then body. */

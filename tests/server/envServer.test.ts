@@ -198,6 +198,17 @@ describe('env server', () => {
     );
   });
 
+  it('refuses reference requests when started with --no-reference, and says so in its spec', async () => {
+    const c = await EnvServerClient.start({ env: 'catch', numEnvs: 1, refuseReference: true });
+    clients.push(c);
+    expect((await c.spec()).referenceRefused).toBe(true);
+    const body = Buffer.alloc(4 + 4 * c.obsSize);
+    body.writeUInt32LE(1, 0);
+    await expect(c.request(encodeFrame(OP_REFERENCE, body))).rejects.toThrow(
+      /refused, this server was started with --no-reference/,
+    );
+  });
+
   it('steps (bundled) exactly like the same envs in this process', async () => {
     const n = 4;
     const server = await EnvServerClient.start({ env: 'throw', numEnvs: n, seed: 21 });
