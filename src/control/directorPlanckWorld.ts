@@ -32,8 +32,8 @@ export class PlanckDirectorWorld implements DirectorWorld {
   private readonly throwPoints: [number, number][];
   private snap: SceneSnapshot | undefined;
 
-  constructor(def: JugglerDef = defaultJugglerDef(), seed = 0) {
-    this.world = createWorld(def, { arms: 'both', seed, ballCapacity: 16 });
+  constructor(def: JugglerDef = defaultJugglerDef()) {
+    this.world = createWorld(def, { arms: 'both', ballCapacity: 16 });
     this.dtS = def.controlDtS;
     this.gravityMps2 = def.gravityMps2;
     this.ready = readyPose(def);

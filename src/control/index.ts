@@ -17,7 +17,7 @@ export { describePattern, unsupportedReason, type Verdict } from './verdict';
 
 /** Thesis Table 1 hand period and the thesis's dwell ratio; no wind. */
 export function defaultSessionOptions(): SessionOptions {
-  return { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0, seed: 0 };
+  return { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 };
 }
 
 export interface CreateSessionArgs {
@@ -39,7 +39,6 @@ export function checkSessionOptions(o: SessionOptions): string | null {
     return `dwell ratio must be between 0.3 and 0.9, got ${o.dwellRatio}`;
   if (!Number.isFinite(o.windMps2) || Math.abs(o.windMps2) > 20)
     return `wind must be a number of m/s² between -20 and 20, got ${o.windMps2}`;
-  if (!Number.isInteger(o.seed)) return `seed must be an integer, got ${o.seed}`;
   return null;
 }
 
@@ -67,7 +66,7 @@ export function createJugglerSession(
         ok: false,
         message: `the ${role} policy given is a ${args.policies[role].role} policy`,
       };
-  const world = new PlanckDirectorWorld(args.def ?? defaultJugglerDef(), options.seed);
+  const world = new PlanckDirectorWorld(args.def ?? defaultJugglerDef());
   for (const [role, size] of [
     ['catch', world.catchObsSize],
     ['throw', world.throwObsSize],

@@ -11,7 +11,6 @@ export interface SessionOptions {
   dwellRatio: number;
   /** Horizontal wind acceleration on airborne balls, m/s². */
   windMps2: number;
-  seed: number;
   /**
    * Aim throws into the wind (release velocity corrected for the drift over the flight); default
    * true. False leaves the wind entirely to the catch, as in the thesis.

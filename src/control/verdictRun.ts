@@ -60,7 +60,6 @@ export interface JuggleReport {
   aimIntoWind: boolean;
   handPeriodS: number;
   dwellRatio: number;
-  seed: number;
 }
 
 type ReportHead = Pick<JuggleRequest, 'patterns' | 'controller' | 'options'>;
@@ -85,7 +84,6 @@ function emptyReport(req: ReportHead, verdict: Verdict, reasons: string[]): Jugg
     aimIntoWind: req.options.aimIntoWind ?? true,
     handPeriodS: req.options.handPeriodS,
     dwellRatio: req.options.dwellRatio,
-    seed: req.options.seed,
   };
 }
 
@@ -210,6 +208,5 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     aimIntoWind: req.options.aimIntoWind ?? true,
     handPeriodS: req.options.handPeriodS,
     dwellRatio: req.options.dwellRatio,
-    seed: req.options.seed,
   };
 }

@@ -66,7 +66,7 @@ export class MiniJuggler {
 
   private options(): SessionOptions {
     const s = this.settings;
-    return { handPeriodS: s.handPeriodS, dwellRatio: s.dwellRatio, windMps2: s.windMps2, seed: 1 };
+    return { handPeriodS: s.handPeriodS, dwellRatio: s.dwellRatio, windMps2: s.windMps2 };
   }
 
   private start(): void {

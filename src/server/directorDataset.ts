@@ -12,7 +12,7 @@ import { createJugglerSession } from '../control/index';
 import type { Policy, PolicyRole } from '../control/policy';
 import { createReferencePolicies, type ReferencePolicy } from '../control/reference';
 import { generatePatterns } from '../siteswap/generate';
-import { mulberry32 } from '../sim/random';
+import { mulberry32, signedUnit } from '../sim/random';
 
 const USAGE = `usage: npx tsx src/server/directorDataset.ts --out-catch FILE [--out-throw FILE] [options]
 
@@ -20,7 +20,7 @@ const USAGE = `usage: npx tsx src/server/directorDataset.ts --out-catch FILE [--
   --period P          their period (default 6: none of the evaluated patterns has it)
   --max-throw H       their highest throw (default 9)
   --seconds S         simulated seconds per pattern (default 10)
-  --seed S            draws the patterns, hand periods and session seeds (default 1)
+  --seed S            draws the patterns, hand periods and winds (default 1)
   --policies DIR      the learned policies to run (default policies)
   --every K           keep every K-th query of a role (default 1)
   --wind-max W        a wind drawn uniformly in [-W, W] m/s² per pattern (default 0)`;
@@ -127,12 +127,12 @@ async function main(argv: string[]): Promise<number> {
   for (let n = 0; n < count; n++) {
     const pattern = pool[Math.floor(rng() * pool.length)];
     chosen.push(pattern);
-    // Hand periods across the range the envs are trained on (0.4–0.6 s), seeds fresh per pattern.
+    // Hand periods across the range the envs are trained on (0.4–0.6 s).
     const handPeriodS = 0.44 + 0.12 * rng();
-    const windMps2 = windMax > 0 ? windMax * (2 * rng() - 1) : 0;
+    const windMps2 = windMax > 0 ? windMax * signedUnit(rng) : 0;
     const created = createJugglerSession({
       pattern,
-      options: { handPeriodS, windMps2, seed: 1000 + n },
+      options: { handPeriodS, windMps2 },
       policies: {
         catch: recording(loaded.policies.catch, reference.catch, stores.catch, every),
         throw: recording(loaded.policies.throw, reference.throw, stores.throw, every),

@@ -17,7 +17,8 @@ export {
   type SegmentDef,
 } from './def';
 /**
- * The world: `createWorld(def, { arms, seed, ballCapacity })` → `JugglerWorld`:
+ * The world: `createWorld(def, { arms, ballCapacity })` → `JugglerWorld` (deterministic, draws
+ * nothing):
  * - arms: setJointTargets (anatomical rad) / getJointTargets / getJointAngles / getJointSpeeds /
  *   getJointTorques / getHandPosition / getHandVelocity (palm, world frame, by forward
  *   kinematics) / getShoulder / nominalCatchPoint / nominalThrowPoint / setArmState (pose + speeds);

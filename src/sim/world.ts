@@ -4,7 +4,6 @@ import { World, Vec2, RevoluteJoint, type Body } from 'planck';
 import { JOINT_COUNT, validateJugglerDef, type ArmId, type JugglerDef } from './def';
 import type { WorldEvent } from './events';
 import { armLengths, type ArmLengths } from './kinematics';
-import { mulberry32 } from './random';
 import {
   BALL_AIRBORNE,
   BALL_DROPPED,
@@ -17,8 +16,6 @@ import {
 export interface WorldOptions {
   /** Which arms exist: both (the juggle) or only the right one (the training envs). */
   arms?: 'both' | 'right';
-  /** Seed of `world.random()`; the physics itself uses no randomness. */
-  seed?: number;
   /** Initial ball capacity (grows on demand). */
   ballCapacity?: number;
 }
@@ -50,8 +47,6 @@ export class JugglerWorld {
   readonly def: JugglerDef;
   /** Arms present, indexed by ArmId (`arms[1]` is undefined in a right-arm-only world). */
   readonly armIds: readonly ArmId[];
-  /** Deterministic PRNG for callers (episode sampling, noise), seeded at creation. */
-  readonly random: () => number;
   private readonly world: World;
   private readonly arms: (ArmState | undefined)[] = [undefined, undefined];
   private time = 0;
@@ -79,7 +74,6 @@ export class JugglerWorld {
     if (problems.length > 0) throw new Error(`invalid JugglerDef: ${problems.join('; ')}`);
     this.def = def;
     this.lengths = armLengths(def);
-    this.random = mulberry32(options.seed ?? 0);
     this.world = new World({ gravity: new Vec2(0, -def.gravityMps2), allowSleep: false });
     this.ensureBallCapacity(options.ballCapacity ?? 8);
     const torso = this.world.createBody({ type: 'static', position: new Vec2(0, 0) });

@@ -146,7 +146,6 @@ export class CascadeApp {
       handPeriodS: this.settings.handPeriodS,
       dwellRatio: this.settings.dwellRatio,
       windMps2: this.settings.windMps2,
-      seed: 1,
     };
   }
 

@@ -5,7 +5,7 @@ import { createJugglerSession } from '../../src/control/index';
 import { createReferencePolicies } from '../../src/control/reference';
 import { judgeJuggle } from '../../src/control/verdictRun';
 
-const options = { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0, seed: 0 };
+const options = { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 };
 
 function judge(patterns: string[], totalS: number, eachS = totalS, windMps2 = 0) {
   return judgeJuggle({

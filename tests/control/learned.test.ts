@@ -15,7 +15,7 @@ describe.skipIf(!HAVE_POLICIES)('learned policies in the full scene', () => {
       patterns: [pattern],
       eachS: 20,
       totalS: 20,
-      options: { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0, seed: 0 },
+      options: { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 },
       policies: loaded.policies,
       controller: 'learned',
       nowMs: () => performance.now(),

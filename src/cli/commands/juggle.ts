@@ -1,5 +1,5 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
-// [--seed N] [--json]`: runs the physics juggler headless and prints the verdict (DESIGN.md).
+// [--json]`: runs the physics juggler headless and prints the verdict (DESIGN.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, or no learned policy could be loaded; 2 for bad arguments.
 import { parseArgs, printJsonLine, UsageError } from '../args';
@@ -26,7 +26,6 @@ tossed in or put away when the count changes).
   --controller C     learned (default; the ONNX policies in policies/) or reference (scripted)
   --period S         hand period, s (default 0.5, seed Table 1)
   --dwell R          dwell ratio (default 0.7)
-  --seed N           world seed (default 0)
   --policies DIR     where catch.onnx/throw.onnx and their .json live (default policies)
   --sweep-max-throw H, --sweep-max-period P
                      instead of PATTERN...: every async pattern (generator, rotations
@@ -64,7 +63,10 @@ export async function run(argv: string[]): Promise<number> {
       controller: { type: 'string', default: 'learned' },
       period: { type: 'number', default: 0.5 },
       dwell: { type: 'number', default: 0.7 },
-      seed: { type: 'number', default: 0 },
+      seed: {
+        type: 'number',
+        removed: 'the juggle draws no random numbers, so runs are identical without a seed',
+      },
       policies: { type: 'string', default: 'policies' },
       json: { type: 'boolean', default: false },
       'no-wind-aim': { type: 'boolean', default: false },
@@ -116,9 +118,6 @@ export async function run(argv: string[]): Promise<number> {
       : Number(flags.seconds);
   if (!(seconds > 0) || seconds > 36_000)
     throw new UsageError(`--seconds must be between 0 and 36000, got ${seconds}`, USAGE);
-  const seed = Number(flags.seed);
-  if (!Number.isInteger(seed))
-    throw new UsageError(`--seed must be an integer, got ${seed}`, USAGE);
   const json = Boolean(flags.json);
 
   // Notation first: an invalid pattern is reported with where, before any policy is loaded.
@@ -131,7 +130,6 @@ export async function run(argv: string[]): Promise<number> {
     handPeriodS: Number(flags.period),
     dwellRatio: Number(flags.dwell),
     windMps2: Number(flags.wind),
-    seed,
     aimIntoWind: !flags['no-wind-aim'],
   };
   const badOptions = checkSessionOptions(options);
