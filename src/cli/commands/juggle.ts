@@ -1,5 +1,5 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
-// [--json]`: runs the physics juggler headless and prints the verdict (DESIGN.md).
+// [--json]`: runs the physics juggler headless and prints the verdict (docs/design.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, or no learned policy could be loaded; 2 for bad arguments.
 import { parseArgs, printJsonLine, UsageError } from '../args';
