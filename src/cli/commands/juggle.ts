@@ -22,9 +22,9 @@ tossed in or put away when the count changes).
   --seconds S        total simulated seconds (default 30, or --each x patterns)
   --each S           seconds per pattern when there are several (default 10)
   --wind A           horizontal wind on airborne balls, m/s² (+ = the juggler's left; default 0)
-  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the seed)
+  --no-wind-aim      do not aim throws into the wind (the catch alone copes, as in the thesis)
   --controller C     learned (default; the ONNX policies in policies/) or reference (scripted)
-  --period S         hand period, s (default 0.5, seed Table 1)
+  --period S         hand period, s (default 0.5, thesis Table 1)
   --dwell R          dwell ratio (default 0.7)
   --policies DIR     where catch.onnx/throw.onnx and their .json live (default policies)
   --sweep-max-throw H, --sweep-max-period P
