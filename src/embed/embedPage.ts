@@ -1,6 +1,7 @@
 // Entry point of embed.html: the juggler from the URL's settings, a play button and a link to the
 // full app; everything sized by the iframe.
 import '../ui/app.css';
+import { installDebugHooks, runnerHooks } from '../ui/debugHooks';
 import { parseSettings, serializeSettings } from '../ui/urlState';
 import { MiniJuggler } from './miniJuggler';
 
@@ -42,13 +43,7 @@ function main(): void {
     `./${serializeSettings({ ...settings, pattern: juggler.pattern })}`,
     location.href,
   ).href;
-  (globalThis as { cascadeDebug?: unknown }).cascadeDebug = {
-    frames: () => juggler.runner.frames,
-    snapshot: () => {
-      const s = juggler.runner.getSession()?.snapshot();
-      return s ? { timeS: s.timeS, ballCount: s.ballCount, balls: Array.from(s.balls) } : null;
-    },
-  };
+  installDebugHooks(runnerHooks(juggler.runner));
   play.addEventListener('click', () => {
     const paused = !juggler.runner.isPaused();
     juggler.runner.setPaused(paused);

@@ -1,6 +1,7 @@
 // The juggler with minimal chrome, shared by embed.html and <cascade-juggler>: parse settings,
 // start on the reference controller at once, switch to the learned policies when they load.
 import type { SessionOptions } from '../control/session';
+import type { Pattern } from '../siteswap/types';
 import { BallColours } from '../ui/ballColours';
 import {
   createSession,
@@ -28,6 +29,8 @@ export class MiniJuggler {
   private readonly reference = referenceController();
   private learned: Controller | null = null;
   private settings: AppSettings;
+  /** The pattern juggled, parsed once (null only if even the default were not valid). */
+  private readonly juggled: Pattern | null;
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -47,6 +50,7 @@ export class MiniJuggler {
       onFrame: (f) => this.colours.observe(f.events),
       onError: (m) => hooks.notice(m),
     });
+    this.juggled = this.choosePattern();
     this.start();
     this.runner.start();
     if (settings.controller === 'learned' && policiesBase !== null)
@@ -69,7 +73,8 @@ export class MiniJuggler {
     return { handPeriodS: s.handPeriodS, dwellRatio: s.dwellRatio, windMps2: s.windMps2 };
   }
 
-  private start(): void {
+  /** The asked pattern, or the default (with a notice) when it is not valid. */
+  private choosePattern(): Pattern | null {
     let parsed = parsePattern(this.settings.pattern);
     if (!parsed.ok) {
       const first = parsed.issues[0];
@@ -79,11 +84,16 @@ export class MiniJuggler {
       this.settings.pattern = DEFAULT_SETTINGS.pattern;
       parsed = parsePattern(this.settings.pattern);
     }
-    if (!parsed.ok) return;
-    this.colours.setSchedule(parsed.value.schedule);
+    return parsed.ok ? parsed.value : null;
+  }
+
+  private start(): void {
+    const pattern = this.juggled;
+    if (!pattern) return;
+    this.colours.setSchedule(pattern.schedule);
     this.colours.reset();
     const controller = this.learned ?? this.reference;
-    const created = createSession(parsed.value.input, this.options(), controller);
+    const created = createSession(pattern, this.options(), controller);
     if (!created.ok) {
       this.hooks.notice(created.message);
       return;

@@ -23,14 +23,12 @@ export function referenceController(): Controller {
   return { kind: 'reference', policies: createReferencePolicies() };
 }
 
-/** The session as the director implements it: it also tells the pattern now being juggled. */
-export type AppSession = JugglerSession & { currentPattern(): Pattern };
-
+/** A session juggling `pattern` (parsed once, by the caller) with the controller's policies. */
 export function createSession(
-  pattern: string,
+  pattern: Pattern,
   options: SessionOptions,
   controller: Controller,
-): { ok: true; session: AppSession } | { ok: false; message: string } {
+): { ok: true; session: JugglerSession } | { ok: false; message: string } {
   try {
     return createJugglerSession({ pattern, options, policies: controller.policies });
   } catch (e) {

@@ -1,5 +1,6 @@
 // Fixed-timestep accumulator: turns wall-clock frame time into a whole number of 10 ms simulation
-// steps, so physics never sees a frame delta. Pure; the animation loop in app.ts drives it.
+// steps, so physics never sees a frame delta. Pure; the animation loop (jugglerRunner.ts) drives
+// it.
 
 /** The simulation's control step, seconds (thesis Table 1). */
 export const SIM_STEP_S = 0.01;

@@ -1,0 +1,103 @@
+// The page's juggler lifecycle without a page: the parsed pattern goes into the session as it is,
+// switches and ball changes are followed, refusals and missing policies become notices.
+import { describe, expect, it } from 'vitest';
+import type { JugglerSession } from '../control/session';
+import { createReferencePolicies } from '../control/reference';
+import type { Pattern } from '../siteswap/types';
+import { parsePattern } from './jugglerFactory';
+import { SessionLifecycle } from './sessionLifecycle';
+import { DEFAULT_SETTINGS, type AppSettings } from './urlState';
+
+function parsed(text: string): Pattern {
+  const r = parsePattern(text);
+  if (!r.ok) throw new Error(`${text} should be valid`);
+  return r.value;
+}
+
+function lifecycle(text: string, controller: AppSettings['controller'] = 'reference') {
+  const settings: AppSettings = { ...DEFAULT_SETTINGS, pattern: text, controller };
+  const seen = {
+    notices: [] as string[],
+    started: [] as { session: JugglerSession; pattern: Pattern }[],
+    followed: [] as Pattern[],
+  };
+  const pattern = parsed(text);
+  const juggler = new SessionLifecycle(settings, pattern, {
+    notice: (m) => seen.notices.push(m),
+    started: (session, p) => seen.started.push({ session, pattern: p }),
+    followed: (p) => seen.followed.push(p),
+  });
+  return { settings, seen, pattern, juggler };
+}
+
+describe('SessionLifecycle', () => {
+  it('starts a session on the parsed pattern it was given', () => {
+    const { seen, pattern, juggler } = lifecycle('531');
+    juggler.restart();
+    expect(seen.started).toHaveLength(1);
+    expect(seen.started[0].pattern).toBe(pattern);
+    expect(juggler.session).toBe(seen.started[0].session);
+    expect(juggler.session?.currentPattern()).toBe(pattern);
+    expect(juggler.session?.clock.beatZeroS).toBeCloseTo(
+      DEFAULT_SETTINGS.dwellRatio * DEFAULT_SETTINGS.handPeriodS,
+      12,
+    );
+  });
+
+  it('switches to a parsed pattern and follows it into the settings', () => {
+    const { settings, seen, juggler } = lifecycle('3');
+    juggler.restart();
+    const to = parsed('51');
+    juggler.switchTo(to);
+    expect(seen.followed).toEqual([to]);
+    expect(settings.pattern).toBe('51');
+    juggler.follow(); // nothing new: no second notice of it
+    expect(seen.followed).toHaveLength(1);
+  });
+
+  it('says why a switch is refused', () => {
+    const { seen, juggler } = lifecycle('3');
+    juggler.restart();
+    juggler.switchTo(parsed('[33]33'));
+    expect(seen.notices).toEqual([
+      expect.stringMatching(/^Cannot switch to “\[33\]33” while juggling: .*a hand holds one ball/),
+    ]);
+    expect(seen.followed).toEqual([]);
+  });
+
+  it('adds a ball through the director', () => {
+    const { settings, seen, juggler } = lifecycle('3');
+    juggler.restart();
+    expect(juggler.changeBalls('add')?.normalized).toBe('4');
+    juggler.follow();
+    expect(seen.followed.map((p) => p.normalized)).toEqual(['4']);
+    expect(settings.pattern).toBe('4');
+  });
+
+  it('restarts on learned policies when they arrive, and says when they do not', () => {
+    const learned = lifecycle('3', 'learned');
+    learned.juggler.restart();
+    expect(learned.juggler.controllerState()).toEqual({
+      active: 'reference',
+      wanted: 'learned',
+      problem: null,
+      loading: true,
+    });
+    learned.juggler.policiesLoaded({
+      ok: true,
+      controller: { kind: 'learned', policies: createReferencePolicies() },
+    });
+    expect(learned.seen.started).toHaveLength(2);
+    expect(learned.juggler.controllerState().active).toBe('learned');
+
+    const missing = lifecycle('3', 'learned');
+    missing.juggler.policiesLoaded({ ok: false, message: 'Learned policies not loaded: gone.' });
+    expect(missing.seen.notices).toEqual([
+      'Learned policies not loaded: gone. The app keeps working with the reference controller.',
+    ]);
+    expect(missing.juggler.controllerState()).toMatchObject({
+      problem: expect.any(String),
+      loading: false,
+    });
+  });
+});

@@ -1,0 +1,121 @@
+// The page's juggler over its life: which controller drives it (the reference at once, the learned
+// policies once they arrive), fresh starts (new hand period, dwell or controller), switches to a
+// parsed pattern, balls added and removed, and following the pattern the director juggles now.
+// No DOM: the page hears of each change through the hooks.
+import type { JugglerSession, SessionOptions } from '../control/session';
+import type { Pattern } from '../siteswap/types';
+import { createSession, referenceController, type Controller } from './jugglerFactory';
+import type { ControllerState } from './learnedPolicies';
+import type { LoadResult } from './policyLoader';
+import type { AppSettings } from './urlState';
+
+export interface LifecycleHooks {
+  notice(message: string): void;
+  /** A fresh session juggles `pattern` (its books start at zero). */
+  started(session: JugglerSession, pattern: Pattern): void;
+  /** The running session now juggles `pattern` (a switch, a ball added or removed). */
+  followed(pattern: Pattern): void;
+}
+
+export class SessionLifecycle {
+  private current: JugglerSession | null = null;
+  private readonly reference = referenceController();
+  private learned: Controller | null = null;
+  private learnedProblem: string | null = null;
+  private policiesLoading = true;
+
+  constructor(
+    /** The page's settings, shared; `settings.pattern` follows the pattern juggled. */
+    private readonly settings: AppSettings,
+    /** `settings.pattern`, parsed (its `input` is that text). */
+    private pattern: Pattern,
+    private readonly hooks: LifecycleHooks,
+  ) {}
+
+  /** The session shown (null until one starts). */
+  get session(): JugglerSession | null {
+    return this.current;
+  }
+
+  activeController(): Controller {
+    return this.settings.controller === 'learned' && this.learned ? this.learned : this.reference;
+  }
+
+  controllerState(): ControllerState {
+    return {
+      active: this.activeController().kind,
+      wanted: this.settings.controller,
+      problem: this.learnedProblem,
+      loading: this.policiesLoading,
+    };
+  }
+
+  private options(): SessionOptions {
+    return {
+      handPeriodS: this.settings.handPeriodS,
+      dwellRatio: this.settings.dwellRatio,
+      windMps2: this.settings.windMps2,
+    };
+  }
+
+  /** Starts the settings' pattern from scratch with the current timing and controller. */
+  restart(): void {
+    const created = createSession(this.pattern, this.options(), this.activeController());
+    if (!created.ok) {
+      this.hooks.notice(created.message);
+      return;
+    }
+    this.current = created.session;
+    this.hooks.started(created.session, this.pattern);
+  }
+
+  /** Switches the running juggler to `pattern` with transition throws (restarts when none runs). */
+  switchTo(pattern: Pattern): void {
+    const session = this.current;
+    if (!session) {
+      this.restart();
+      return;
+    }
+    const r = session.setPattern(pattern);
+    if (!r.ok) {
+      this.hooks.notice(`Cannot switch to “${pattern.input}” while juggling: ${r.message}`);
+      return;
+    }
+    this.follow();
+  }
+
+  /** Adds or removes a ball through the director; the pattern juggled then, or null if refused. */
+  changeBalls(kind: 'add' | 'remove'): Pattern | null {
+    const session = this.current;
+    if (!session) return null;
+    const r = kind === 'add' ? session.addBall() : session.removeBall();
+    if (!r.ok) {
+      this.hooks.notice(r.message);
+      return null;
+    }
+    return session.currentPattern();
+  }
+
+  /** Takes up the pattern the director juggles now, if it changed. */
+  follow(): void {
+    if (!this.current) return;
+    const now = this.current.currentPattern();
+    if (now.normalized === this.pattern.normalized) return;
+    this.pattern = now;
+    this.settings.pattern = now.input;
+    this.hooks.followed(now);
+  }
+
+  /** The learned policies arrived (the juggler restarts on them if asked for) or failed to. */
+  policiesLoaded(result: LoadResult): void {
+    this.policiesLoading = false;
+    if (result.ok) {
+      this.learned = result.controller;
+      this.learnedProblem = null;
+      if (this.settings.controller === 'learned') this.restart();
+    } else {
+      this.learnedProblem = result.message;
+      this.hooks.notice(`${result.message} The app keeps working with the reference controller.`);
+    }
+  }
+}
