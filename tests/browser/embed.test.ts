@@ -15,8 +15,7 @@ import { extname, join, normalize } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
-import { currentEnvSpec } from '../../src/env/spec';
-import { linearTanhModel } from './onnxFixture';
+import { fixtureMetadata, linearTanhModel } from './onnxFixture';
 import {
   debugSnapshot,
   freePort,
@@ -71,21 +70,7 @@ beforeAll(async () => {
       join(libDir, 'policies', `${role}.onnx`),
       linearTanhModel(obsSize, ACTION_SIZE, seed),
     );
-    const spec = currentEnvSpec();
-    writeFileSync(
-      join(libDir, 'policies', `${role}.json`),
-      JSON.stringify({
-        format: 'cascade-policy/1',
-        name: role,
-        onnx: `${role}.onnx`,
-        opset: 17,
-        inputName: 'obs',
-        outputName: 'action',
-        envSpecHash: spec.sha256,
-        observation: spec.envs[role].observation,
-        action: spec.envs[role].action,
-      }),
-    );
+    writeFileSync(join(libDir, 'policies', `${role}.json`), JSON.stringify(fixtureMetadata(role)));
   }
   // A plain HTML page as on a docs site: the README's snippet, nothing else.
   writeFileSync(

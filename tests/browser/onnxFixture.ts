@@ -3,6 +3,7 @@
 // policies: `action = tanh(obs · W)`, or an MLP of the thesis's size (512, 256 ReLU, tanh out).
 // Written as ONNX protobuf by hand: ModelProto → GraphProto (MatMul, Add, Relu, Tanh).
 import { mulberry32, signedUnit } from '../../src/sim/random';
+import { currentEnvSpec } from '../../src/env/spec';
 
 /** Protobuf writer for the few field kinds ONNX needs. */
 class Pb {
@@ -118,4 +119,23 @@ export function mlpModel(
 /** ONNX bytes of `action = tanh(obs · W)` (the smallest loadable actor). */
 export function linearTanhModel(obsSize: number, actionSize: number, seed: number): Uint8Array {
   return mlpModel(obsSize, [], actionSize, seed);
+}
+
+/** The metadata export.py writes beside a model, for a fixture actor of `role`. */
+export function fixtureMetadata(
+  role: 'catch' | 'throw',
+  envSpecHash: string = currentEnvSpec().sha256,
+): Record<string, unknown> {
+  const spec = currentEnvSpec();
+  return {
+    format: 'cascade-policy/1',
+    name: role,
+    onnx: `${role}.onnx`,
+    opset: 17,
+    inputName: 'obs',
+    outputName: 'action',
+    envSpecHash,
+    observation: spec.envs[role].observation,
+    action: spec.envs[role].action,
+  };
 }

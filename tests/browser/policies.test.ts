@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
 import { currentEnvSpec } from '../../src/env/spec';
-import { linearTanhModel } from './onnxFixture';
+import { fixtureMetadata, linearTanhModel } from './onnxFixture';
 import { openBrowser, waitFrames, type BrowserSession } from './harness';
 
 let b: BrowserSession;
@@ -20,17 +20,7 @@ afterAll(async () => {
 });
 
 function metadata(role: string, envSpecHash: string): string {
-  return JSON.stringify({
-    format: 'cascade-policy/1',
-    name: role,
-    onnx: `${role}.onnx`,
-    opset: 17,
-    inputName: 'obs',
-    outputName: 'action',
-    envSpecHash,
-    observation: currentEnvSpec().envs[role as 'catch' | 'throw'].observation,
-    action: currentEnvSpec().envs[role as 'catch' | 'throw'].action,
-  });
+  return JSON.stringify(fixtureMetadata(role as 'catch' | 'throw', envSpecHash));
 }
 
 async function openWith(files: Record<string, string | Buffer>): Promise<Page> {

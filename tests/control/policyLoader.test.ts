@@ -14,23 +14,12 @@ import {
 import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
 import { currentEnvSpec } from '../../src/env/spec';
-import { linearTanhModel } from '../browser/onnxFixture';
+import { fixtureMetadata, linearTanhModel } from '../browser/onnxFixture';
 
 function files(role: PolicyRole, envSpecHash = currentEnvSpec().sha256): PolicyFiles {
-  const env = currentEnvSpec().envs[role];
   const obsSize = role === 'catch' ? CATCH_OBS_SIZE : THROW_OBS_SIZE;
   return {
-    metadata: {
-      format: 'cascade-policy/1',
-      name: role,
-      onnx: `${role}.onnx`,
-      opset: 17,
-      inputName: 'obs',
-      outputName: 'action',
-      envSpecHash,
-      observation: env.observation,
-      action: env.action,
-    },
+    metadata: fixtureMetadata(role, envSpecHash),
     modelBytes: linearTanhModel(obsSize, ACTION_SIZE, role === 'catch' ? 1 : 2),
   };
 }
