@@ -10,6 +10,7 @@ fi
 stamp=training/.venv/.installed-$(sha1sum training/pyproject.toml | cut -c1-12)
 if [ ! -f "$stamp" ]; then
   training/.venv/bin/python -m pip install -q --upgrade pip
-  training/.venv/bin/python -m pip install -q -e 'training[dev]'
+  # dev (pytest, ruff) and sweep (Ray Tune) are what the tests need; training alone needs neither.
+  training/.venv/bin/python -m pip install -q -e 'training[dev,sweep]'
   touch "$stamp"
 fi

@@ -35,6 +35,14 @@ class EnvServerDied(RuntimeError):
     """The server process exited (or closed its stdout) while a reply was awaited."""
 
 
+def one_line(err: BaseException) -> str:
+    """The line of an env-server error a person needs: the server's own `env-server: ...` reason
+    when its stderr tail has one, else the first line."""
+    lines = [line.strip() for line in str(err).splitlines() if line.strip()]
+    said = [line for line in lines if line.startswith("env-server:")]
+    return said[0] if said else (lines[0] if lines else type(err).__name__)
+
+
 @dataclass
 class StepResult:
     obs: np.ndarray  # (n, obsSize) float32; a new episode's first obs where one ended
@@ -55,9 +63,18 @@ def node_executable() -> str:
 class EnvServer:
     """One env server process hosting `num_envs` copies of env `env`."""
 
-    def __init__(self, env: str, num_envs: int, seed: int = 0, config: dict | None = None):
+    def __init__(
+        self,
+        env: str,
+        num_envs: int,
+        seed: int = 0,
+        config: dict | None = None,
+        refuse_reference: bool = False,
+    ):
         self.env_name = env
         self.num_envs = num_envs
+        # Reference-action answers received (op 5); a run started with refuse_reference gets none.
+        self.reference_queries = 0
         args = [
             node_executable(),
             str(ENV_SERVER_LAUNCHER),
@@ -69,6 +86,7 @@ class EnvServer:
             str(seed),
             "--config",
             json.dumps(config or {}),
+            *(["--no-reference"] if refuse_reference else []),
         ]
         self._proc = subprocess.Popen(
             args,
@@ -86,6 +104,8 @@ class EnvServer:
             raise EnvServerError(
                 f"env server speaks protocol {self.spec.get('protocolVersion')}, this client {PROTOCOL_VERSION}"
             )
+        if refuse_reference and self.spec.get("referenceRefused") is not True:
+            raise EnvServerError("env server did not confirm --no-reference (referenceRefused missing from its spec)")
         self.obs_size = int(self.spec["obsSize"])
         self.action_size = int(self.spec["actionSize"])
         self._flags_bytes = (num_envs + 3) // 4 * 4
@@ -184,6 +204,7 @@ class EnvServer:
         """The scripted reference controller's actions for a batch of observations."""
         o = np.ascontiguousarray(obs, dtype="<f4").reshape(-1, self.obs_size)
         reply = self.request(OP_REFERENCE, struct.pack("<I", o.shape[0]) + o.tobytes())
+        self.reference_queries += 1
         return np.frombuffer(reply, dtype="<f4").reshape(o.shape[0], self.action_size).copy()
 
     def close(self) -> None:

@@ -66,3 +66,40 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
     fig.savefig(out, dpi=100)
     plt.close(fig)
     return out
+
+
+RL_METRICS = {"catch": ("success", "validation success"), "throw": ("relative_velocity_error", "validation mean relative release-velocity error")}
+
+
+def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
+    """The deterministic actor's validation metric of every `rl-<task>-*` run (curve.csv),
+    against env steps and against wall seconds: DDPG beside TD3, one line per seed."""
+    if out is None:
+        official = task not in TEST_ENVS and runs_dir.resolve() == RUNS_DIR.resolve()
+        out = (DOCS_DIR if official else runs_dir) / f"learning-curve-rl-{task}.png"
+    key, title = RL_METRICS.get(task, ("success", "validation success"))
+    runs = sorted(p for p in runs_dir.glob(f"rl-{task}-*") if (p / "curve.csv").exists())
+    fig, (ax_steps, ax_wall) = plt.subplots(1, 2, figsize=(11, 4))
+    for run in runs:
+        c = read_charts(run / "curve.csv")
+        if not c.get(key):
+            continue
+        label = run.name.removeprefix(f"rl-{task}-")
+        ax_steps.plot([x / 1000 for x in c["env_steps"]], c[key], marker=".", label=label)
+        ax_wall.plot([x / 60 for x in c["wall_seconds"]], c[key], marker=".", label=label)
+    ax_steps.set(title=f"{task}: {title}", xlabel="env steps (thousands)", ylabel=key)
+    ax_wall.set(title=f"{task}: same, against wall clock", xlabel="minutes (2-core machine)", ylabel=key)
+    for ax in (ax_steps, ax_wall):
+        ax.grid(alpha=0.3)
+        if task == "throw":
+            ax.set_yscale("log")
+            ax.axhline(0.03, color="k", lw=0.8, ls="--")
+        else:
+            ax.axhline(0.99, color="k", lw=0.8, ls="--")
+        if runs:
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out

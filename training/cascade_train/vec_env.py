@@ -20,8 +20,15 @@ from .spec import action_space, observation_space, resolve_entry
 class EnvServerVecEnv(VecEnv):
     """`num_envs` envs hosted by one env server process, stepped in one message."""
 
-    def __init__(self, env: str, num_envs: int, seed: int = 0, config: dict | None = None):
-        self.server = EnvServer(env, num_envs, seed=seed, config=config)
+    def __init__(
+        self,
+        env: str,
+        num_envs: int,
+        seed: int = 0,
+        config: dict | None = None,
+        refuse_reference: bool = False,
+    ):
+        self.server = EnvServer(env, num_envs, seed=seed, config=config, refuse_reference=refuse_reference)
         try:
             self.spec_entry = resolve_entry(env, self.server.spec["envSpec"])
         except Exception:

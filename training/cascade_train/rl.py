@@ -1,0 +1,399 @@
+"""`python -m cascade_train.rl catch|throw [--algo td3|ddpg] [--seed S] [--minutes M] ...`
+
+Reinforcement learning from the reward alone: no reference-controller labels, no cloning, no warm
+start. The env server is started with --no-reference, so a reference query cannot happen; the
+count (0) goes into the policy metadata as `referenceQueries`.
+
+Readable top to bottom: settings (one typed dataclass, the CLI is made from it by tyro, and the
+reproduce line is derived from it) -> seeding -> env servers (training, validation) -> model ->
+learn, with the deterministic actor validated on fixed fresh episodes every `eval_every_s` wall
+seconds (curve.csv: env steps, wall seconds, success or error) -> the best validated actor
+exported to ONNX with its metadata -> the learning curve PNG.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import time
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+import torch as th
+import tyro
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.noise import NormalActionNoise, VectorizedActionNoise
+from stable_baselines3.common.utils import set_random_seed
+from tqdm import tqdm
+
+from .paths import RUNS_DIR
+
+Task = Literal["catch", "throw", "test-reach"]
+
+
+@dataclass(frozen=True)
+class RLSettings:
+    """One RL training run. The defaults of each task are its recipe (RECIPES below)."""
+
+    task: Task = "catch"
+    """env to learn: catch, throw (test-reach: the pipeline's test env)"""
+    algo: Literal["td3", "ddpg"] = "td3"
+    """TD3 (clipped double Q, delayed actor, target smoothing) or DDPG (as in the thesis)"""
+    seed: int = 0
+    """seeds torch, numpy and the training envs (env i gets seed + i)"""
+    minutes: float = 12.0
+    """wall-clock budget of the learning loop, validation included"""
+    max_steps: int = 10_000_000
+    """stop earlier after this many env transitions (all envs together)"""
+    num_envs: int = 16
+    """envs stepped together in one env-server message"""
+    net_arch: tuple[int, ...] = (256, 256)
+    """hidden layers of actor and critics"""
+    actor_lr: float = 3e-4
+    critic_lr: float = 3e-4
+    gamma: float = 0.99
+    n_steps: int = 3
+    """n-step returns in the critic's target"""
+    batch_size: int = 256
+    buffer_size: int = 1_000_000
+    learning_starts: int = 10_000
+    """transitions of uniform random actions before the first update"""
+    updates_per_step: int = 4
+    """gradient updates per vectorised step (of num_envs transitions)"""
+    tau: float = 0.005
+    policy_delay: int = 2
+    """TD3 only: critic updates per actor update"""
+    target_noise: float = 0.2
+    """TD3 only: target policy smoothing σ"""
+    target_noise_clip: float = 0.5
+    noise: Literal["decay", "per-env"] = "decay"
+    """exploration: σ decaying linearly over steps, or a fixed σ per env (log-spaced)"""
+    noise_start: float = 0.3
+    """decay: σ at the start; per-env: the smallest σ"""
+    noise_end: float = 0.05
+    """decay: σ after noise_decay_steps; per-env: the largest σ"""
+    noise_decay_steps: int = 300_000
+    rewards: dict[str, float] = field(default_factory=dict)
+    """reward weights replacing the recipe's (names as in src/env/rewards.ts)"""
+    task_config: str = "{}"
+    """JSON object merged over the env's task distribution (src/env/tasks.ts)"""
+    eval_every_s: float = 60.0
+    """wall seconds between validations of the deterministic actor"""
+    eval_episodes: int = 200
+    eval_seed: int = 4242
+    """validation episodes are reset with seeds eval_seed·1000 + i (training uses seed + i)"""
+    run_dir: Path | None = None
+    """where logs, curve and export go (default training/runs/rl-<task>-<algo>-s<seed>)"""
+    install: bool = False
+    """copy the exported policy into policies/"""
+    progress: bool = True
+    """show the progress bar"""
+
+    def resolved_run_dir(self) -> Path:
+        return self.run_dir or RUNS_DIR / f"rl-{self.task}-{self.algo}-s{self.seed}"
+
+
+# The reward each task learns from (on top of the env's thesis defaults; effort off: under the
+# thesis weights, holding still scores better than doing the task, see docs/training.md).
+RECIPE_REWARDS: dict[str, dict[str, float]] = {
+    # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
+    "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
+    # throw: −ln(1 + e/0.02) at release, e the relative velocity error; −9·‖Δp‖² for the position.
+    "throw": {"effort": 0.0, "velocity": 0.0, "logVelocity": 1.0, "position": 9.0},
+    "test-reach": {},
+}
+
+RECIPES: dict[str, RLSettings] = {
+    "catch": RLSettings(task="catch"),
+    "throw": RLSettings(
+        task="throw",
+        minutes=40.0,
+        noise="per-env",
+        noise_start=0.005,
+        noise_end=0.1,
+        target_noise=0.02,
+        target_noise_clip=0.05,
+    ),
+    "test-reach": RLSettings(task="test-reach", minutes=0.5, learning_starts=200, eval_every_s=5, eval_episodes=16),
+}
+
+
+def env_config(s: RLSettings) -> dict[str, Any]:
+    """The config every env of the run gets: the recipe's rewards with the overrides, the task."""
+    config: dict[str, Any] = {}
+    rewards = {**RECIPE_REWARDS[s.task], **s.rewards}
+    if rewards:
+        config["rewards"] = rewards
+    task = json.loads(s.task_config)
+    if not isinstance(task, dict):
+        raise ValueError("--task-config must be a JSON object")
+    if task:
+        config["task"] = task
+    return config
+
+
+def reproduce_args(s: RLSettings) -> list[str]:
+    """The command-line arguments that give `s` from its task's recipe (only the differences)."""
+    base = RECIPES[s.task]
+    out = [s.task]
+    for f in fields(s):
+        value, default = getattr(s, f.name), getattr(base, f.name)
+        if f.name == "task" or value == default:
+            continue
+        flag = "--" + f.name.replace("_", "-")
+        if isinstance(value, bool):
+            out.append(flag if value else "--no-" + f.name.replace("_", "-"))
+        elif isinstance(value, tuple):
+            out += [flag, *map(str, value)]
+        elif isinstance(value, dict):
+            out.append(flag)
+            for k, v in value.items():
+                out += [k, repr(float(v))]
+        elif isinstance(value, str) and f.name == "task_config":
+            out += [flag, "'" + value + "'"]
+        else:
+            out += [flag, str(value)]
+    return out
+
+
+def reproduce_command(s: RLSettings) -> str:
+    return "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl " + " ".join(reproduce_args(s))
+
+
+class ScheduledNoise(VectorizedActionNoise):
+    """Gaussian exploration in normalised action units: per env a σ that moves linearly from
+    `start[i]` to `end[i]` over `decay_steps` transitions (start == end: a fixed σ per env)."""
+
+    def __init__(self, action_dim: int, start: np.ndarray, end: np.ndarray, decay_steps: int):
+        n = len(start)
+        super().__init__(NormalActionNoise(np.zeros(action_dim), np.ones(action_dim)), n)
+        self.action_dim, self.start, self.end = action_dim, np.asarray(start), np.asarray(end)
+        self.decay_steps = max(1, decay_steps)
+        self.steps = 0
+
+    @property
+    def sigmas(self) -> np.ndarray:
+        frac = min(1.0, self.steps / self.decay_steps)
+        return self.start + (self.end - self.start) * frac
+
+    @property
+    def sigma(self) -> float:
+        return float(np.mean(self.sigmas))
+
+    def reset(self, indices=None) -> None:
+        pass
+
+    def __call__(self) -> np.ndarray:
+        self.steps += self.n_envs
+        return (np.random.normal(size=(self.n_envs, self.action_dim)) * self.sigmas[:, None]).astype(np.float32)
+
+
+def make_noise(s: RLSettings, action_dim: int) -> ScheduledNoise:
+    if s.noise == "per-env":
+        sig = np.geomspace(s.noise_start, s.noise_end, s.num_envs)
+        return ScheduledNoise(action_dim, sig, sig, 1)
+    return ScheduledNoise(action_dim, np.full(s.num_envs, s.noise_start), np.full(s.num_envs, s.noise_end), s.noise_decay_steps)
+
+
+def make_model(s: RLSettings, env):
+    from .algorithms import ALGORITHMS, BoundsScaler
+
+    kwargs: dict[str, Any] = dict(
+        learning_rate=s.critic_lr,
+        buffer_size=s.buffer_size,
+        learning_starts=s.learning_starts,
+        batch_size=s.batch_size,
+        tau=s.tau,
+        gamma=s.gamma,
+        n_steps=s.n_steps,
+        train_freq=(1, "step"),
+        gradient_steps=s.updates_per_step,
+        action_noise=make_noise(s, env.action_space.shape[0]),
+        policy_kwargs={"net_arch": {"pi": list(s.net_arch), "qf": list(s.net_arch)}, "features_extractor_class": BoundsScaler},
+        seed=s.seed,
+        device="cpu",
+        verbose=0,
+    )
+    if s.algo == "td3":
+        kwargs.update(policy_delay=s.policy_delay, target_policy_noise=s.target_noise, target_noise_clip=s.target_noise_clip)
+    model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
+    model.actor_lr, model.critic_lr = float(s.actor_lr), float(s.critic_lr)
+    return model
+
+
+def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
+    """Success (catch) or release errors (throw) of validation episodes' final infos."""
+    if task == "throw":
+        e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
+        p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
+        return {"relative_velocity_error": float(np.mean(e)), "position_error_m": float(np.mean(p)), "score": -float(np.mean(e))}
+    if task == "catch":
+        caught = np.array([bool(i.get("caught", False)) for i in ends])
+        h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
+        return {"success": float(np.mean(caught)), "catch_height_error_m": float(np.mean(h)) if h else float("nan"), "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0)}
+    ok = np.array([bool(i.get("success", False)) for i in ends])
+    return {"success": float(np.mean(ok)), "score": float(np.mean(ok))}
+
+
+class Validator:
+    """Runs the deterministic actor on the same `episodes` fresh episodes each time."""
+
+    def __init__(self, s: RLSettings, config: dict):
+        from .env_server import EnvServer
+
+        self.task, self.episodes = s.task, s.eval_episodes
+        self.server = EnvServer(s.task, s.eval_episodes, seed=0, config=config, refuse_reference=True)
+        self.seeds = [s.eval_seed * 1000 + i for i in range(s.eval_episodes)]
+
+    def run(self, actor) -> dict[str, float]:
+        obs, _ = self.server.reset(self.seeds)
+        ends: list[dict | None] = [None] * self.episodes
+        for _ in range(2000):
+            with th.no_grad():
+                a = actor(th.as_tensor(obs)).numpy()
+            r = self.server.step(a)
+            for i in np.flatnonzero(r.terminated | r.truncated):
+                if ends[i] is None:
+                    ends[i] = r.final_info.get(int(i), {})
+            if all(e is not None for e in ends):
+                break
+            obs = r.obs
+        return validation_metrics(self.task, [e or {} for e in ends])
+
+    def close(self) -> None:
+        self.server.close()
+
+
+class Monitor(BaseCallback):
+    """Progress bar, budget, validation of the deterministic actor, best-actor snapshot."""
+
+    def __init__(self, s: RLSettings, validator: Validator, run_dir: Path):
+        super().__init__()
+        self.s, self.validator, self.run_dir = s, validator, run_dir
+        self.started = time.monotonic()
+        self.last_eval = -1e9
+        self.best: dict | None = None
+        self.best_state: dict | None = None
+        self.episodes = 0
+        self.curve = run_dir / "curve.csv"
+        self.bar = tqdm(unit="step", disable=not s.progress, dynamic_ncols=True, total=None)
+
+    def wall(self) -> float:
+        return time.monotonic() - self.started
+
+    def validate(self) -> None:
+        self.model.actor.set_training_mode(False)
+        m = self.validator.run(self.model.actor)
+        row = {"env_steps": int(self.num_timesteps), "wall_seconds": round(self.wall(), 1), "updates": int(self.model._n_updates), "noise_sigma": self.model.action_noise.sigma, "episodes": self.episodes, **m}
+        new = not self.curve.exists()
+        with self.curve.open("a", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(row))
+            if new:
+                w.writeheader()
+            w.writerow(row)
+        if self.best is None or m["score"] > self.best["score"]:
+            self.best = row | {"score": m["score"]}
+            self.best_state = {k: v.clone() for k, v in self.model.actor.state_dict().items()}
+        shown = {k: f"{v:.4f}" for k, v in m.items() if k != "score"}
+        self.bar.set_postfix(shown)
+        self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] validation: {shown}")
+
+    def _on_training_start(self) -> None:
+        self.started = time.monotonic()
+        self.validate()  # the untrained actor: where the curve starts
+        self.last_eval = self.wall()
+
+    def _on_step(self) -> bool:
+        self.episodes += int(np.sum(self.locals["dones"]))
+        self.bar.update(self.training_env.num_envs)
+        if self.wall() - self.last_eval >= self.s.eval_every_s:
+            self.validate()
+            self.last_eval = self.wall()
+        return self.wall() < 60 * self.s.minutes and self.num_timesteps < self.s.max_steps
+
+    def _on_training_end(self) -> None:
+        self.validate()
+        self.bar.close()
+
+
+def train(s: RLSettings) -> dict:
+    from .export import export_model, machine_description
+    from .metadata import install_policy
+    from .vec_env import EnvServerVecEnv
+
+    run_dir = s.resolved_run_dir()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "curve.csv").unlink(missing_ok=True)
+    th.set_num_threads(1)  # 2 cores shared by the learner and the env servers
+    set_random_seed(s.seed)
+    config = env_config(s)
+    env = EnvServerVecEnv(s.task, s.num_envs, seed=s.seed, config=config, refuse_reference=True)
+    validator = Validator(s, config)
+    try:
+        model = make_model(s, env)
+        monitor = Monitor(s, validator, run_dir)
+        try:
+            model.learn(total_timesteps=s.max_steps, callback=monitor, log_interval=None)
+        except KeyboardInterrupt:
+            print("\ninterrupted: exporting the best actor so far", flush=True)
+        wall = monitor.wall()
+        reference_queries = env.server.reference_queries + validator.server.reference_queries
+        assert monitor.best_state is not None
+        model.actor.load_state_dict(monitor.best_state)
+        meta = {
+            "algorithm": s.algo.upper(),
+            "algorithmDetail": f"{s.algo.upper()} from scratch (stable-baselines3), reward only",
+            "seed": s.seed,
+            "steps": int(model.num_timesteps),
+            "episodes": monitor.episodes,
+            "rlUpdates": int(model._n_updates),
+            "referenceQueries": reference_queries,
+            "trainingSeconds": round(wall, 1),
+            "hyperparameters": json.loads(json.dumps(asdict(s), default=str)),
+            "trainingEnvConfig": config,
+            "validation": monitor.best,
+            "machine": machine_description(),
+            "reproduce": reproduce_command(s),
+        }
+        export_dir = run_dir / "export"
+        spec_entry = env.spec_entry
+        result = export_model(model, spec_entry, s.task, export_dir, meta)
+    finally:
+        env.close()
+        validator.close()
+    summary = {"runDir": str(run_dir), "export": result, **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")}}
+    (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
+    from .plot import plot_rl_curves
+
+    summary["curve"] = str(plot_rl_curves(s.task, run_dir.parent))
+    if s.install:
+        install_policy(export_dir, s.task)
+    return summary
+
+
+def parse(argv: list[str]) -> RLSettings:
+    if not argv or argv[0] not in RECIPES:
+        raise SystemExit(f"usage: python -m cascade_train.rl {'|'.join(RECIPES)} [--help] [OPTIONS]")
+    task = argv[0]
+    s = tyro.cli(RLSettings, default=RECIPES[task], args=argv[1:], prog=f"python -m cascade_train.rl {task}")
+    return replace(s, task=task)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .env_server import EnvServerDied, EnvServerError, one_line
+    from .spec import SpecMismatch
+
+    s = parse(sys.argv[1:] if argv is None else argv)
+    try:
+        print(json.dumps(train(s), default=str))
+        return 0
+    except (EnvServerDied, EnvServerError, SpecMismatch, ValueError) as err:
+        print(f"cascade_train.rl: {one_line(err)}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,70 @@
+"""The RL trainer (cascade_train.rl): learns from the reward alone with the reference refused,
+validates the deterministic actor, exports with metadata that says so; settings round-trip
+through the reproduce line; bad input stops with one line."""
+
+import csv
+import json
+import shlex
+
+import numpy as np
+import pytest
+
+from cascade_train import rl
+from cascade_train.env_server import EnvServer, EnvServerError
+
+
+def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
+    s = rl.RLSettings(task="test-reach", minutes=0.25, num_envs=8, learning_starts=200, eval_every_s=4,
+                      eval_episodes=16, run_dir=tmp_path / "rl-test-reach-td3-s0", progress=False)
+    summary = rl.train(s)
+    with (s.run_dir / "curve.csv").open() as f:
+        curve = list(csv.DictReader(f))
+    assert list(curve[0])[:6] == ["env_steps", "wall_seconds", "updates", "noise_sigma", "episodes", "success"]
+    assert int(curve[0]["env_steps"]) == 0  # the untrained actor is where the curve starts
+    assert float(curve[-1]["success"]) > float(curve[0]["success"]), "no improvement on the test env"
+    meta = json.loads((s.run_dir / "export" / "test-reach.json").read_text())
+    assert meta["algorithm"] == "TD3"
+    assert meta["referenceQueries"] == 0
+    assert meta["rlUpdates"] > 0 and meta["rlUpdates"] == summary["rlUpdates"]
+    for unset in ("behaviourCloning", "warmStart", "directorDagger"):
+        assert unset not in meta
+    assert meta["reproduce"].startswith("bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl test-reach")
+    assert (tmp_path / "learning-curve-rl-test-reach.png").stat().st_size > 1000
+
+
+def test_reproduce_line_parses_back_to_the_same_settings():
+    s = rl.RLSettings(task="catch", algo="ddpg", seed=3, net_arch=(64, 64), rewards={"height": 5.0},
+                      task_config='{"maxWindMps2": 3}', progress=False, minutes=7.5)
+    args = rl.reproduce_args(s)
+    assert args[0] == "catch" and "--rewards" in args
+    back = rl.parse(shlex.split(" ".join(args)))
+    assert back == s
+    assert rl.reproduce_args(rl.RECIPES["throw"]) == ["throw"]
+
+
+def test_env_config_merges_recipe_rewards_and_refuses_non_objects():
+    s = rl.RLSettings(task="catch", rewards={"height": 2.0})
+    assert rl.env_config(s)["rewards"] == {**rl.RECIPE_REWARDS["catch"], "height": 2.0}
+    with pytest.raises(ValueError, match="--task-config must be a JSON object"):
+        rl.env_config(rl.RLSettings(task="catch", task_config="[1]"))
+
+
+def test_per_env_noise_is_fixed_and_log_spaced():
+    noise = rl.make_noise(rl.RLSettings(noise="per-env", noise_start=0.01, noise_end=0.1, num_envs=3), 3)
+    assert np.allclose(noise.sigmas, [0.01, np.sqrt(0.001), 0.1])
+    noise()
+    assert np.allclose(noise.sigmas, [0.01, np.sqrt(0.001), 0.1])
+
+
+def test_reference_requests_are_refused():
+    with EnvServer("catch", 1, refuse_reference=True) as server:
+        with pytest.raises(EnvServerError, match="--no-reference"):
+            server.reference(np.zeros((1, server.obs_size), np.float32))
+        assert server.reference_queries == 0
+
+
+def test_unknown_reward_key_stops_with_one_line(capsys):
+    code = rl.main(["catch", "--rewards", "heigth", "1", "--minutes", "0.01", "--no-progress"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert len(err) == 1 and "rewards.heigth is not a reward weight" in err[0], err
