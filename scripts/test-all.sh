@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The one test command (README): installs what the tests need, then runs every test.
 # Node modules, the Python venv (training/.venv), Debian's Chromium if missing; then lint, format,
-# type checks, vitest unit/property tests, pytest, and the browser tests.
+# type checks (eslint, prettier, tsc; ruff for Python), vitest unit/property tests, pytest, and the browser tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +26,8 @@ step "lint, format, types"
 npx eslint .
 npx prettier --check .
 npm run -s typecheck
+training/.venv/bin/ruff check training
+training/.venv/bin/ruff format --check training
 
 step "env spec is current"
 npm run -s cli -- spec --check

@@ -30,7 +30,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--dagger", type=int, default=0, help="DAgger rounds after cloning (needs --bc)")
     t.add_argument("--dagger-episodes", type=int, default=600)
     t.add_argument("--dagger-epochs", type=int, default=6)
-    t.add_argument("--bc-release-weight", type=float, default=1.0, help="throw: weight of the release step in the imitation loss")
+    t.add_argument(
+        "--bc-release-weight", type=float, default=1.0, help="throw: weight of the release step in the imitation loss"
+    )
     t.add_argument("--config", default="{}", help="env config JSON object")
     t.add_argument("--noise-start", type=float, default=None, help="exploration σ at the start")
     t.add_argument("--noise-end", type=float, default=None, help="exploration σ after the decay")
@@ -47,9 +49,18 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--critic-lr", type=float, default=None, help="critic learning rate")
     t.add_argument("--target-noise", type=float, default=None, help="TD3 target policy smoothing σ (0.2)")
     t.add_argument("--target-noise-clip", type=float, default=None, help="TD3 target noise clip (0.5)")
-    t.add_argument("--relative-release-weight", type=float, default=0.0, help="throw: extra reward −K·relative release velocity error")
-    t.add_argument("--bc-replay-labels", action="store_true", help="td3bc: BC term also on reference labels of replay states")
-    t.add_argument("--init-from", type=Path, default=None, help="start from a saved model (a run's warmstart/model.zip)")
+    t.add_argument(
+        "--relative-release-weight",
+        type=float,
+        default=0.0,
+        help="throw: extra reward −K·relative release velocity error",
+    )
+    t.add_argument(
+        "--bc-replay-labels", action="store_true", help="td3bc: BC term also on reference labels of replay states"
+    )
+    t.add_argument(
+        "--init-from", type=Path, default=None, help="start from a saved model (a run's warmstart/model.zip)"
+    )
 
     e = sub.add_parser("export", help="export a run's latest checkpoint to ONNX + metadata")
     e.add_argument("run_dir", type=Path)

@@ -1,4 +1,4 @@
-"""The algorithms as configured for Cascade: SB3's DDPG (seed Table 1) and TD3, with the pieces
+"""The algorithms as configured for Cascade: SB3's DDPG (thesis Table 1) and TD3, with the pieces
 SB3 lacks as small extensions: separate actor/critic learning rates, exploration noise that decays
 linearly per finished episode, a fixed input scaling layer taken from the env spec bounds, and
 TD3+BC (Fujimoto & Gu 2021): SB3's TD3 with a behaviour-cloning term in the actor loss.
@@ -6,7 +6,8 @@ TD3+BC (Fujimoto & Gu 2021): SB3's TD3 with a behaviour-cloning term in the acto
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import torch as th
@@ -15,7 +16,7 @@ from stable_baselines3 import DDPG, TD3
 from stable_baselines3.common.noise import NormalActionNoise, VectorizedActionNoise
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 
-# Seed Table 1 (Chemin 2019): the DDPG configuration reproduced for parity.
+# Thesis Table 1 (Chemin 2019): the DDPG configuration reproduced for parity.
 TABLE1 = {
     "net_arch": [512, 256],
     "actor_lr": 1e-4,
@@ -88,7 +89,7 @@ class _SplitLearningRates:
     def _update_learning_rate(self, optimizers: Any) -> None:
         # TD3.train passes [actor.optimizer, critic.optimizer] in this order.
         actor_lr = 0.0 if self._n_updates < self.actor_freeze_updates else self.actor_lr
-        for optimizer, lr in zip(optimizers, (actor_lr, self.critic_lr)):
+        for optimizer, lr in zip(optimizers, (actor_lr, self.critic_lr), strict=True):
             for group in optimizer.param_groups:
                 group["lr"] = lr
         self.logger.record("losses/actor_lr", actor_lr)
@@ -110,7 +111,8 @@ class CascadeTD3BC(CascadeTD3):
 
     with s from the replay batch and (s_bc, a_bc) a batch of the reference dataset (the
     behaviour-cloning labels); with a `bc_labeller` the BC term also fits the reference's own
-    actions on the replay batch's states (π(s) against the env server's labels). The Q term's scale is divided out (its magnitude detached), so λ
+    actions on the replay batch's states (π(s) against the env server's labels). The Q term's
+    scale is divided out (its magnitude detached), so λ
     alone sets how far the actor may leave the reference. SB3's critic update, delayed actor
     updates and target networks are untouched: TD3.train builds its actor loss as
     −critic.q1_forward(s, π(s)).mean(), so q1_forward is wrapped to return the per-sample value
@@ -168,7 +170,14 @@ class CascadeTD3BC(CascadeTD3):
 
     def _excluded_save_params(self) -> list[str]:
         # The dataset is reattached after loading (set_bc_data), not stored in every checkpoint.
-        return [*super()._excluded_save_params(), "bc_obs", "bc_actions", "bc_labeller", "_bc_generator", "_td3bc_terms"]
+        return [
+            *super()._excluded_save_params(),
+            "bc_obs",
+            "bc_actions",
+            "bc_labeller",
+            "_bc_generator",
+            "_td3bc_terms",
+        ]
 
 
 ALGORITHMS = {"ddpg": CascadeDDPG, "td3": CascadeTD3, "td3bc": CascadeTD3BC}

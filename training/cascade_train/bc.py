@@ -59,8 +59,17 @@ def sample_weights(task: str, obs: np.ndarray, release_weight: float) -> np.ndar
     return np.where(obs[:, THROW_TIME_LEFT_INDEX] <= RELEASE_STEP_TIME_LEFT_S, release_weight, 1.0).astype(np.float32)
 
 
-def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: float, seed: int, batch_size: int = 256,
-              weights: np.ndarray | None = None) -> float:
+def fit_actor(
+    actor,
+    obs: np.ndarray,
+    labels: np.ndarray,
+    *,
+    epochs: int,
+    lr: float,
+    seed: int,
+    batch_size: int = 256,
+    weights: np.ndarray | None = None,
+) -> float:
     """(Weighted) mean-squared-error regression of the actor on (obs, label); returns the
     held-out MSE, unweighted."""
     x = th.as_tensor(np.array(obs), dtype=th.float32)
@@ -85,8 +94,18 @@ def fit_actor(actor, obs: np.ndarray, labels: np.ndarray, *, epochs: int, lr: fl
         return float(th.mean((actor(x[val_idx]) - y[val_idx]) ** 2))
 
 
-def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int, episodes: int, epochs: int, seed: int,
-           release_weight: float = 1.0) -> list[dict]:
+def dagger(
+    model,
+    task: str,
+    obs: np.ndarray,
+    labels: np.ndarray,
+    *,
+    rounds: int,
+    episodes: int,
+    epochs: int,
+    seed: int,
+    release_weight: float = 1.0,
+) -> list[dict]:
     """DAgger (Ross et al. 2011): run the cloned actor, label the states it visits with the
     reference's actions (env server `reference` op), add them to the data, refit; `rounds` times.
     Returns per round the actor's own success on the episodes it ran and the data size."""
@@ -105,7 +124,7 @@ def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int
                     action = model.actor(th.as_tensor(current)).numpy()
                 visited.append(current)
                 step = server.step(action)
-                for i, info in step.final_info.items():
+                for info in step.final_info.values():
                     finished += 1
                     s = episode_success(info)
                     if s is not None:
@@ -116,36 +135,72 @@ def dagger(model, task: str, obs: np.ndarray, labels: np.ndarray, *, rounds: int
             labels = np.concatenate([labels, server.reference(new_obs)])
             # Smaller steps each round: later rounds polish what the earlier ones learned.
             lr = max(1e-4, 5e-4 * 0.6**r)
-            mse = fit_actor(model.actor, obs, labels, epochs=epochs, lr=lr, seed=seed + r + 1,
-                            weights=sample_weights(task, obs, release_weight))
-            out.append({
-                "round": r + 1,
-                "actorSuccessRate": round(float(np.mean(successes)), 4) if successes else None,
-                "episodes": finished,
-                "transitions": int(obs.shape[0]),
-                "heldOutActionMse": round(mse, 6),
-                "learningRate": lr,
-            })
+            mse = fit_actor(
+                model.actor,
+                obs,
+                labels,
+                epochs=epochs,
+                lr=lr,
+                seed=seed + r + 1,
+                weights=sample_weights(task, obs, release_weight),
+            )
+            out.append(
+                {
+                    "round": r + 1,
+                    "actorSuccessRate": round(float(np.mean(successes)), 4) if successes else None,
+                    "episodes": finished,
+                    "transitions": int(obs.shape[0]),
+                    "heldOutActionMse": round(mse, 6),
+                    "learningRate": lr,
+                }
+            )
             print(f"dagger round {r + 1}: {out[-1]}", flush=True)
     finally:
         server.close()
     return out
 
 
-def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: str, dagger_rounds: int = 0, dagger_episodes: int = 600, dagger_epochs: int = 6, prefill: bool = True,
-                    release_weight: float = 1.0) -> dict:
+def behaviour_clone(
+    model,
+    dataset_path: Path,
+    *,
+    epochs: int,
+    seed: int,
+    task: str,
+    dagger_rounds: int = 0,
+    dagger_episodes: int = 600,
+    dagger_epochs: int = 6,
+    prefill: bool = True,
+    release_weight: float = 1.0,
+) -> dict:
     """Fits model.actor to the reference actions (then DAgger rounds); fills the replay buffer
     (unless `prefill` is false). With epochs 0 and no DAgger the actor is left as it is."""
     started = time.monotonic()
     data = load_dataset(dataset_path)
     n = data["obs"].shape[0]
     # The label is the reference's clean action; "action" is what was executed (noise included).
-    val_mse = fit_actor(model.actor, data["obs"], data["reference_action"], epochs=epochs, lr=1e-3, seed=seed,
-                        weights=sample_weights(task, data["obs"], release_weight))
+    val_mse = fit_actor(
+        model.actor,
+        data["obs"],
+        data["reference_action"],
+        epochs=epochs,
+        lr=1e-3,
+        seed=seed,
+        weights=sample_weights(task, data["obs"], release_weight),
+    )
     rounds = []
     if dagger_rounds > 0:
-        rounds = dagger(model, task, data["obs"], data["reference_action"], rounds=dagger_rounds, episodes=dagger_episodes, epochs=dagger_epochs, seed=seed,
-                        release_weight=release_weight)
+        rounds = dagger(
+            model,
+            task,
+            data["obs"],
+            data["reference_action"],
+            rounds=dagger_rounds,
+            episodes=dagger_episodes,
+            epochs=dagger_epochs,
+            seed=seed,
+            release_weight=release_weight,
+        )
     model.actor_target.load_state_dict(model.actor.state_dict())
 
     # The reference transitions go into the replay buffer, num_envs at a time (its row shape).
@@ -155,7 +210,10 @@ def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: 
     for start in range(0, (n - k + 1) if prefill else 0, k):
         sl = slice(start, start + k)
         done = np.logical_or(data["terminated"][sl] > 0.5, data["truncated"][sl] > 0.5)
-        infos = [{"TimeLimit.truncated": bool(tr > 0.5 and te < 0.5)} for te, tr in zip(data["terminated"][sl], data["truncated"][sl])]
+        infos = [
+            {"TimeLimit.truncated": bool(tr > 0.5 and te < 0.5)}
+            for te, tr in zip(data["terminated"][sl], data["truncated"][sl], strict=True)
+        ]
         buffer.add(data["obs"][sl], data["next_obs"][sl], data["action"][sl], data["reward"][sl], done, infos)
         added += k
         rows += 1
@@ -165,10 +223,13 @@ def behaviour_clone(model, dataset_path: Path, *, epochs: int, seed: int, task: 
         "dataset": str(dataset_path),
         "reference": data["header"].get("policy", "reference"),
         "datasetCommand": (
-            f"npx tsx src/server/referenceDataset.ts --env {data['header']['env']} --episodes {data['header']['episodes']} "
+            f"npx tsx src/server/referenceDataset.ts --env {data['header']['env']} "
+            f"--episodes {data['header']['episodes']} "
             f"--seed {data['header']['seed']} --noise {data['header']['noise']} --out {dataset_path}"
         ),
-        "referenceDatasetQuality": {k: data["header"][k] for k in ("successRate", "meanRelativeVelocityError") if k in data["header"]},
+        "referenceDatasetQuality": {
+            k: data["header"][k] for k in ("successRate", "meanRelativeVelocityError") if k in data["header"]
+        },
         "transitions": int(n),
         "episodes": int(data["header"].get("episodes", 0)),
         "epochs": epochs,

@@ -1,6 +1,6 @@
 """Hyperparameters per algorithm, in one place (exported into each policy's metadata JSON).
 
-DDPG is the seed's Table 1. TD3 keeps the same network, learning rates, γ and buffer, and adds
+DDPG is the thesis's Table 1. TD3 keeps the same network, learning rates, γ and buffer, and adds
 SB3's TD3 defaults (clipped double Q, delayed actor updates, target smoothing). Both update the
 networks `gradient_steps` times per vectorised step of `num_envs` transitions: the update budget,
 not the env, is what costs time on this 2-core machine (~6 ms per 512/256 update at batch 256).

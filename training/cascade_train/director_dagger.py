@@ -66,10 +66,20 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dagger-episodes", type=int, default=400)
     p.add_argument("--dagger-epochs", type=int, default=3)
     p.add_argument("--seed", type=int, default=5)
-    p.add_argument("--release-weight", type=float, default=1.0, help="throw: weight of the release step in the loss (bc.sample_weights)")
+    p.add_argument(
+        "--release-weight",
+        type=float,
+        default=1.0,
+        help="throw: weight of the release step in the loss (bc.sample_weights)",
+    )
     p.add_argument("--out-run", type=Path, required=True)
     p.add_argument("--export-dir", type=Path, default=POLICIES_DIR)
-    p.add_argument("--base-metadata", type=Path, default=None, help="metadata of the policy being refitted (default policies/<role>.json)")
+    p.add_argument(
+        "--base-metadata",
+        type=Path,
+        default=None,
+        help="metadata of the policy being refitted (default policies/<role>.json)",
+    )
     args = p.parse_args(argv)
 
     th.set_num_threads(1)  # the machine's other core runs the env server (and other work)
@@ -89,21 +99,53 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"{path}: a {h['role']} dataset of {o.shape[1]} observations, not {args.role}")
         obs.append(o)
         labels.append(a)
-        director_headers.append({k: h[k] for k in ("rows", "patterns", "period", "seed", "sustained", "drops", "wallSeconds", "command") if k in h})
+        director_headers.append(
+            {
+                k: h[k]
+                for k in ("rows", "patterns", "period", "seed", "sustained", "drops", "wallSeconds", "command")
+                if k in h
+            }
+        )
     obs_all, labels_all = np.concatenate(obs), np.concatenate(labels)
-    print(f"director_dagger: {ref['obs'].shape[0]} reference rows + {obs_all.shape[0] - ref['obs'].shape[0]} director rows", flush=True)
-    mse = fit_actor(model.actor, obs_all, labels_all, epochs=args.epochs, lr=args.lr, seed=args.seed,
-                    weights=sample_weights(args.role, obs_all, args.release_weight))
+    print(
+        f"director_dagger: {ref['obs'].shape[0]} reference rows + "
+        f"{obs_all.shape[0] - ref['obs'].shape[0]} director rows",
+        flush=True,
+    )
+    mse = fit_actor(
+        model.actor,
+        obs_all,
+        labels_all,
+        epochs=args.epochs,
+        lr=args.lr,
+        seed=args.seed,
+        weights=sample_weights(args.role, obs_all, args.release_weight),
+    )
     print(f"director_dagger: fitted, held-out action MSE {mse:.6f}", flush=True)
-    rounds = dagger(model, args.role, obs_all, labels_all, rounds=args.dagger, episodes=args.dagger_episodes, epochs=args.dagger_epochs, seed=args.seed,
-                    release_weight=args.release_weight) if args.dagger > 0 else []
+    rounds = (
+        dagger(
+            model,
+            args.role,
+            obs_all,
+            labels_all,
+            rounds=args.dagger,
+            episodes=args.dagger_episodes,
+            epochs=args.dagger_epochs,
+            seed=args.seed,
+            release_weight=args.release_weight,
+        )
+        if args.dagger > 0
+        else []
+    )
     model.actor_target.load_state_dict(model.actor.state_dict())
     seconds = round(time.time() - started, 1)
 
     (args.out_run / "warmstart").mkdir(parents=True, exist_ok=True)
     model.save(args.out_run / "warmstart" / "model.zip")
     collect_seconds = sum(h.get("wallSeconds", 0.0) for h in director_headers)
-    command = "training/.venv/bin/python -m cascade_train.director_dagger " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    command = "training/.venv/bin/python -m cascade_train.director_dagger " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
     record = {
         "from": str(base_meta_path),
         "fromRun": str(args.run),
@@ -119,7 +161,9 @@ def main(argv: list[str] | None = None) -> int:
         "collectSeconds": collect_seconds,
         "command": command,
     }
-    (args.out_run / "summary.json").write_text(json.dumps({**summary_in, "directorDagger": record}, indent=2, default=str) + "\n")
+    (args.out_run / "summary.json").write_text(
+        json.dumps({**summary_in, "directorDagger": record}, indent=2, default=str) + "\n"
+    )
     keep = ("hyperparameters", "seed", "steps", "episodes", "rlUpdates", "behaviourCloning", "warmStart")
     previous = base_meta.get("directorDagger") or []
     meta = {
@@ -137,7 +181,9 @@ def main(argv: list[str] | None = None) -> int:
     }
     # The golden vectors come from states the policy really sees (export draws them from a replay
     # buffer; this refit has none, so it gets the rows it was fitted on).
-    model.replay_buffer = SimpleNamespace(buffer_size=obs_all.shape[0], full=True, pos=0, observations=obs_all[:, None, :])
+    model.replay_buffer = SimpleNamespace(
+        buffer_size=obs_all.shape[0], full=True, pos=0, observations=obs_all[:, None, :]
+    )
     print(json.dumps(export_model(model, committed_entry(args.role), args.role, args.export_dir, meta)))
     return 0
 

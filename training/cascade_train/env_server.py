@@ -1,6 +1,7 @@
 """Python client of the Node env server (protocol: docs/env-server.md, src/server/protocol.ts).
 
-Starts `node scripts/env-server.mjs` (the bundled src/server/envServer.ts) as a child process, exchanges binary frames over
+Starts `node scripts/env-server.mjs` (the bundled src/server/envServer.ts) as a child process,
+exchanges binary frames over
 its stdin/stdout, and raises EnvServerDied with the exit status and stderr tail the moment the
 process is gone.
 """
@@ -228,7 +229,7 @@ class EnvServer:
         self._proc.kill()
         self._proc.wait()
 
-    def __enter__(self) -> "EnvServer":
+    def __enter__(self) -> EnvServer:
         return self
 
     def __exit__(self, *exc: object) -> None:

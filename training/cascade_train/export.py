@@ -233,6 +233,7 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
     args = state["args"]
     task, algo = summary["task"], summary["algo"]
     out = Path(export_dir) if export_dir else (run_dir / "export" if task in TEST_ENVS else POLICIES_DIR)
+    short_run_dir = run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir
     env = EnvServerVecEnv(task, 1, seed=summary["seed"])
     try:
         source = "warmstart" if warmstart else "checkpoint"
@@ -244,9 +245,15 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
             weighted = f", the release step weighted ×{weight:g} in the loss" if weight else ""
             algorithm = f"behaviour cloning + DAgger of the reference controller{weighted} (no RL updates)"
         elif algo == "td3bc":
-            algorithm = f"TD3+BC fine-tuning (SB3 {stable_baselines3.__version__} TD3, BC term in the actor loss) of the behaviour cloning + DAgger warm start of the reference controller"
+            algorithm = (
+                f"TD3+BC fine-tuning (SB3 {stable_baselines3.__version__} TD3, BC term in the actor loss) "
+                "of the behaviour cloning + DAgger warm start of the reference controller"
+            )
         elif bc:
-            algorithm = f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__}), warm-started by behaviour cloning + DAgger of the reference controller"
+            algorithm = (
+                f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__}), "
+                "warm-started by behaviour cloning + DAgger of the reference controller"
+            )
         else:
             algorithm = f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__})"
         meta = {
@@ -254,21 +261,34 @@ def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = 
             "exportedFrom": source,
             "hyperparameters": summary["hyperparameters"],
             "seed": summary["seed"],
-            **(warmstart_counts(bc, summary) if warmstart else {
-                "steps": summary["steps"],
-                "episodes": summary["episodes"],
-                "rlUpdates": summary.get("rlUpdates"),
-                "actorUpdates": summary.get("actorUpdates"),
-                "trainingSeconds": summary["trainingSeconds"],
-            }),
+            **(
+                warmstart_counts(bc, summary)
+                if warmstart
+                else {
+                    "steps": summary["steps"],
+                    "episodes": summary["episodes"],
+                    "rlUpdates": summary.get("rlUpdates"),
+                    "actorUpdates": summary.get("actorUpdates"),
+                    "trainingSeconds": summary["trainingSeconds"],
+                }
+            ),
             **({"warmStart": summary["warmStart"]} if summary.get("warmStart") else {}),
             # Reward weights etc. the policy was trained with; it runs (and was evaluated) in the
             # default env, whose spec hash is the one above.
             **({"trainingEnvConfig": summary["envConfig"]} if summary.get("envConfig") else {}),
-            **({"trainingRelativeReleaseWeight": summary["relativeReleaseWeight"]} if summary.get("relativeReleaseWeight") else {}),
+            **(
+                {"trainingRelativeReleaseWeight": summary["relativeReleaseWeight"]}
+                if summary.get("relativeReleaseWeight")
+                else {}
+            ),
             "behaviourCloning": summary.get("behaviourCloning"),
             "machine": machine_description(),
-            "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand"), warm_start_args(summary)) + (f" && training/.venv/bin/python -m cascade_train export {run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir} --warmstart" if warmstart else ""),
+            "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand"), warm_start_args(summary))
+            + (
+                f" && training/.venv/bin/python -m cascade_train export {short_run_dir} --warmstart"
+                if warmstart
+                else ""
+            ),
         }
         return export_model(model, env.spec_entry, task, out, meta)
     finally:

@@ -1,4 +1,4 @@
-"""Learning curves (the seed's Fig. 8 and 9, for our runs): every run of a task on one plot,
+"""Learning curves (the thesis's Fig. 8 and 9, for our runs): every run of a task on one plot,
 so DDPG and TD3 compare directly. Reads each run's charts.csv."""
 
 from __future__ import annotations
@@ -68,7 +68,10 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
     return out
 
 
-RL_METRICS = {"catch": ("success", "validation success"), "throw": ("relative_velocity_error", "validation mean relative release-velocity error")}
+RL_METRICS = {
+    "catch": ("success", "validation success"),
+    "throw": ("relative_velocity_error", "validation mean relative release-velocity error"),
+}
 
 
 def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:

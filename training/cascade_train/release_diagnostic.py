@@ -60,11 +60,22 @@ def main(argv: list[str] | None = None) -> int:
         print(f"release_diagnostic: no throw.onnx in {args.policy_dir}", file=sys.stderr)
         return 2
     session = ort.InferenceSession(str(model))
-    rows = {f"reference for the last {k} steps" if k else "policy alone": mean_error(session, k, args.episodes, args.seed)
-            for k in args.steps}
+    rows = {
+        f"reference for the last {k} steps" if k else "policy alone": mean_error(session, k, args.episodes, args.seed)
+        for k in args.steps
+    }
     rows["reference alone"] = mean_error(session, None, args.episodes, args.seed)
-    print(json.dumps({"policyDir": str(args.policy_dir), "episodes": args.episodes, "seed": args.seed,
-                      "meanRelativeVelocityError": {k: round(v, 4) for k, v in rows.items()}}, indent=2))
+    print(
+        json.dumps(
+            {
+                "policyDir": str(args.policy_dir),
+                "episodes": args.episodes,
+                "seed": args.seed,
+                "meanRelativeVelocityError": {k: round(v, 4) for k, v in rows.items()},
+            },
+            indent=2,
+        )
+    )
     return 0
 
 

@@ -160,7 +160,9 @@ def reproduce_args(s: RLSettings) -> list[str]:
 
 
 def reproduce_command(s: RLSettings) -> str:
-    return "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl " + " ".join(reproduce_args(s))
+    return "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl " + " ".join(
+        reproduce_args(s)
+    )
 
 
 class ScheduledNoise(VectorizedActionNoise):
@@ -195,7 +197,9 @@ def make_noise(s: RLSettings, action_dim: int) -> ScheduledNoise:
     if s.noise == "per-env":
         sig = np.geomspace(s.noise_start, s.noise_end, s.num_envs)
         return ScheduledNoise(action_dim, sig, sig, 1)
-    return ScheduledNoise(action_dim, np.full(s.num_envs, s.noise_start), np.full(s.num_envs, s.noise_end), s.noise_decay_steps)
+    return ScheduledNoise(
+        action_dim, np.full(s.num_envs, s.noise_start), np.full(s.num_envs, s.noise_end), s.noise_decay_steps
+    )
 
 
 def make_model(s: RLSettings, env):
@@ -212,13 +216,18 @@ def make_model(s: RLSettings, env):
         train_freq=(1, "step"),
         gradient_steps=s.updates_per_step,
         action_noise=make_noise(s, env.action_space.shape[0]),
-        policy_kwargs={"net_arch": {"pi": list(s.net_arch), "qf": list(s.net_arch)}, "features_extractor_class": BoundsScaler},
+        policy_kwargs={
+            "net_arch": {"pi": list(s.net_arch), "qf": list(s.net_arch)},
+            "features_extractor_class": BoundsScaler,
+        },
         seed=s.seed,
         device="cpu",
         verbose=0,
     )
     if s.algo == "td3":
-        kwargs.update(policy_delay=s.policy_delay, target_policy_noise=s.target_noise, target_noise_clip=s.target_noise_clip)
+        kwargs.update(
+            policy_delay=s.policy_delay, target_policy_noise=s.target_noise, target_noise_clip=s.target_noise_clip
+        )
     model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
     model.actor_lr, model.critic_lr = float(s.actor_lr), float(s.critic_lr)
     return model
@@ -229,11 +238,19 @@ def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
     if task == "throw":
         e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
         p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
-        return {"relative_velocity_error": float(np.mean(e)), "position_error_m": float(np.mean(p)), "score": -float(np.mean(e))}
+        return {
+            "relative_velocity_error": float(np.mean(e)),
+            "position_error_m": float(np.mean(p)),
+            "score": -float(np.mean(e)),
+        }
     if task == "catch":
         caught = np.array([bool(i.get("caught", False)) for i in ends])
         h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
-        return {"success": float(np.mean(caught)), "catch_height_error_m": float(np.mean(h)) if h else float("nan"), "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0)}
+        return {
+            "success": float(np.mean(caught)),
+            "catch_height_error_m": float(np.mean(h)) if h else float("nan"),
+            "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0),
+        }
     ok = np.array([bool(i.get("success", False)) for i in ends])
     return {"success": float(np.mean(ok)), "score": float(np.mean(ok))}
 
@@ -287,7 +304,14 @@ class Monitor(BaseCallback):
     def validate(self) -> None:
         self.model.actor.set_training_mode(False)
         m = self.validator.run(self.model.actor)
-        row = {"env_steps": int(self.num_timesteps), "wall_seconds": round(self.wall(), 1), "updates": int(self.model._n_updates), "noise_sigma": self.model.action_noise.sigma, "episodes": self.episodes, **m}
+        row = {
+            "env_steps": int(self.num_timesteps),
+            "wall_seconds": round(self.wall(), 1),
+            "updates": int(self.model._n_updates),
+            "noise_sigma": self.model.action_noise.sigma,
+            "episodes": self.episodes,
+            **m,
+        }
         new = not self.curve.exists()
         with self.curve.open("a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(row))
@@ -364,7 +388,11 @@ def train(s: RLSettings) -> dict:
     finally:
         env.close()
         validator.close()
-    summary = {"runDir": str(run_dir), "export": result, **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")}}
+    summary = {
+        "runDir": str(run_dir),
+        "export": result,
+        **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")},
+    }
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
     from .plot import plot_rl_curves
 

@@ -89,8 +89,12 @@ def trial_result(config: dict) -> dict:
         return {"exit_code": code, "error": tail[0]}
     summary = json.loads(summary_path.read_text())
     validation = summary.get("validation") or {}
-    return {"exit_code": 0, **{k: v for k, v in validation.items() if isinstance(v, (int, float))},
-            "training_seconds": summary.get("trainingSeconds"), "rl_updates": summary.get("rlUpdates")}
+    return {
+        "exit_code": 0,
+        **{k: v for k, v in validation.items() if isinstance(v, (int, float))},
+        "training_seconds": summary.get("trainingSeconds"),
+        "rl_updates": summary.get("rlUpdates"),
+    }
 
 
 def run(s: SweepSettings) -> list[dict]:
@@ -100,15 +104,20 @@ def run(s: SweepSettings) -> list[dict]:
     out = (s.out or RUNS_DIR / f"sweep-{s.task}").resolve()
     grid = trials(s)
     configs = [
-        {"name": trial_name(p), "params": p, "run_dir": str(out / f"rl-{s.task}-{trial_name(p)}"),
-         "argv": trial_command(s.task, p, out / f"rl-{s.task}-{trial_name(p)}", s.rl_args)}
+        {
+            "name": trial_name(p),
+            "params": p,
+            "run_dir": str(out / f"rl-{s.task}-{trial_name(p)}"),
+            "argv": trial_command(s.task, p, out / f"rl-{s.task}-{trial_name(p)}", s.rl_args),
+        }
         for p in grid
     ]
     if s.address:
         ray.init(address=s.address, log_to_driver=False)
     else:
-        ray.init(num_cpus=max(1, int(s.max_concurrent * s.cpus_per_trial)), include_dashboard=False,
-                 log_to_driver=False)
+        ray.init(
+            num_cpus=max(1, int(s.max_concurrent * s.cpus_per_trial)), include_dashboard=False, log_to_driver=False
+        )
     try:
         tuner = tune.Tuner(
             tune.with_resources(run_trial, {"cpu": s.cpus_per_trial}),
@@ -123,15 +132,31 @@ def run(s: SweepSettings) -> list[dict]:
     for r in results:
         cfg = r.config["trial"]
         metrics = {k: v for k, v in (r.metrics or {}).items() if k in RESULT_KEYS}
-        rows.append({"trial": cfg["name"], **cfg["params"], **metrics,
-                     **({"error": str(r.error).strip().splitlines()[-1]} if r.error else {})})
+        rows.append(
+            {
+                "trial": cfg["name"],
+                **cfg["params"],
+                **metrics,
+                **({"error": str(r.error).strip().splitlines()[-1]} if r.error else {}),
+            }
+        )
     rows.sort(key=lambda row: row["trial"])
     write_table(rows, out / "results.csv")
     return rows
 
 
-RESULT_KEYS = ("exit_code", "error", "success", "catch_height_error_m", "relative_velocity_error",
-               "position_error_m", "env_steps", "wall_seconds", "training_seconds", "rl_updates")
+RESULT_KEYS = (
+    "exit_code",
+    "error",
+    "success",
+    "catch_height_error_m",
+    "relative_velocity_error",
+    "position_error_m",
+    "env_steps",
+    "wall_seconds",
+    "training_seconds",
+    "rl_updates",
+)
 
 
 def write_table(rows: list[dict], path: Path) -> None:
@@ -159,8 +184,10 @@ def main(argv: list[str] | None = None) -> int:
         i = argv.index("--")
         argv, rl_args = argv[:i], argv[i + 1 :]
     if not argv or argv[0] not in ("catch", "throw", "test-reach"):
-        print("usage: python -m cascade_train.sweep catch|throw|test-reach [--seeds ...] [--algos ...] [-- RL ARGS]",
-              file=sys.stderr)
+        print(
+            "usage: python -m cascade_train.sweep catch|throw|test-reach [--seeds ...] [--algos ...] [-- RL ARGS]",
+            file=sys.stderr,
+        )
         return 2
     s = tyro.cli(SweepSettings, args=argv[1:], prog=f"python -m cascade_train.sweep {argv[0]}")
     s = SweepSettings(**{**s.__dict__, "task": argv[0], "rl_args": tuple(rl_args)})

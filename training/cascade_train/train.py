@@ -35,7 +35,7 @@ class TrainArgs:
     task: str
     """env to train on: catch, throw (or test-reach, the pipeline's test env)"""
     algo: str = "td3"
-    """ddpg (seed Table 1) or td3"""
+    """ddpg (thesis Table 1) or td3"""
     steps: int = 300_000
     """total env transitions (all envs together)"""
     seed: int = 0
@@ -347,11 +347,14 @@ def train(args: TrainArgs) -> dict:
         "steps": int(model.num_timesteps),
         "episodes": state["episodes"],
         # Wall clock of the whole run, behaviour cloning included (the dataset's own time is in it).
-        "trainingSeconds": round(wall + bc_seconds + (state.get("behaviourCloning") or {}).get("datasetSeconds", 0.0), 1),
+        "trainingSeconds": round(
+            wall + bc_seconds + (state.get("behaviourCloning") or {}).get("datasetSeconds", 0.0), 1
+        ),
         "interrupted": interrupted,
         "rlUpdates": int(model._n_updates),
         # Actor updates: every policy_delay-th update once the freeze is over (TD3 and TD3+BC).
-        "actorUpdates": max(0, int(model._n_updates) - int(getattr(model, "actor_freeze_updates", 0))) // int(getattr(model, "policy_delay", 1)),
+        "actorUpdates": max(0, int(model._n_updates) - int(getattr(model, "actor_freeze_updates", 0)))
+        // int(getattr(model, "policy_delay", 1)),
         "envConfig": args.env_config,
         "relativeReleaseWeight": args.relative_release_weight,
         "bcReplayLabels": args.bc_replay_labels,

@@ -41,7 +41,9 @@ def test_models_get_separate_actor_and_critic_learning_rates():
     env = EnvServerVecEnv("test-reach", 2)
     try:
         for algo in ("ddpg", "td3"):
-            model = make_model(algo, env, seed=0, hp=hyperparameters(algo, 2, {"learning_starts": 10}), tensorboard_log=None)
+            model = make_model(
+                algo, env, seed=0, hp=hyperparameters(algo, 2, {"learning_starts": 10}), tensorboard_log=None
+            )
             model.learn(16)
             assert model.actor.optimizer.param_groups[0]["lr"] == 1e-4
             assert model.critic.optimizer.param_groups[0]["lr"] == 1e-3
@@ -59,7 +61,18 @@ def test_bounds_scaler_maps_spec_bounds_to_unit_range():
 def test_behaviour_cloning_from_a_reference_dataset(tmp_path):
     path = tmp_path / "catch-ref.bin"
     subprocess.run(
-        [node_executable(), "--import", "tsx", "src/server/referenceDataset.ts", "--env", "catch", "--episodes", "6", "--out", str(path)],
+        [
+            node_executable(),
+            "--import",
+            "tsx",
+            "src/server/referenceDataset.ts",
+            "--env",
+            "catch",
+            "--episodes",
+            "6",
+            "--out",
+            str(path),
+        ],
         cwd=REPO_ROOT,
         check=True,
         capture_output=True,
@@ -72,14 +85,20 @@ def test_behaviour_cloning_from_a_reference_dataset(tmp_path):
     try:
         model = make_model("td3", env, seed=0, hp=hyperparameters("td3", 2), tensorboard_log=None)
         with th.no_grad():
-            before = float(th.mean((model.actor(th.as_tensor(data["obs"])) - th.as_tensor(data["reference_action"])) ** 2))
-        summary = behaviour_clone(model, path, epochs=30, seed=0, task="catch", dagger_rounds=1, dagger_episodes=4, dagger_epochs=1)
+            before = float(
+                th.mean((model.actor(th.as_tensor(data["obs"])) - th.as_tensor(data["reference_action"])) ** 2)
+            )
+        summary = behaviour_clone(
+            model, path, epochs=30, seed=0, task="catch", dagger_rounds=1, dagger_episodes=4, dagger_epochs=1
+        )
         with th.no_grad():
-            after = float(th.mean((model.actor(th.as_tensor(data["obs"])) - th.as_tensor(data["reference_action"])) ** 2))
+            after = float(
+                th.mean((model.actor(th.as_tensor(data["obs"])) - th.as_tensor(data["reference_action"])) ** 2)
+            )
         assert after < before / 2
         assert summary["replayPrefill"] > 0 and model.replay_buffer.pos > 0
         assert summary["dagger"][0]["transitions"] > n
-        for p, q in zip(model.actor.parameters(), model.actor_target.parameters()):
+        for p, q in zip(model.actor.parameters(), model.actor_target.parameters(), strict=True):
             assert th.equal(p, q)
     finally:
         env.close()

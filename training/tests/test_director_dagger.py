@@ -16,7 +16,11 @@ def test_reads_obs_and_labels_in_order(tmp_path):
     obs = np.arange(6, dtype=np.float32).reshape(3, 2)
     labels = -np.arange(3, dtype=np.float32).reshape(3, 1)
     path = tmp_path / "d.bin"
-    write(path, {"format": LABELS_FORMAT, "role": "catch", "rows": 3, "obsSize": 2, "actionSize": 1}, np.concatenate([obs.ravel(), labels.ravel()]))
+    write(
+        path,
+        {"format": LABELS_FORMAT, "role": "catch", "rows": 3, "obsSize": 2, "actionSize": 1},
+        np.concatenate([obs.ravel(), labels.ravel()]),
+    )
     o, a, h = load_labels(path)
     assert np.array_equal(o, obs) and np.array_equal(a, labels) and h["role"] == "catch"
 
@@ -36,6 +40,8 @@ def test_director_algorithm_counts_rounds_instead_of_repeating_itself():
 
     one = director_algorithm("behaviour cloning + DAgger of the reference controller (no RL updates)", 1)
     two = director_algorithm(one, 2)
-    assert one.endswith("; then 1 round of DAgger on the director's own juggling (learned policies in the loop, reference labels)")
+    assert one.endswith(
+        "; then 1 round of DAgger on the director's own juggling (learned policies in the loop, reference labels)"
+    )
     assert two.startswith("behaviour cloning + DAgger of the reference controller (no RL updates); then 2 rounds of")
     assert two.count("director") == 1

@@ -1,12 +1,10 @@
 """gymnasium's env_checker on a single env-server env, and the SB3 VecEnv contract."""
 
 import numpy as np
+import pytest
 from gymnasium.utils.env_checker import check_env
 
 from cascade_train.vec_env import EnvServerGymEnv, EnvServerVecEnv
-
-
-import pytest
 
 
 @pytest.mark.parametrize("name", ["test-reach", "catch", "throw"])

@@ -32,7 +32,11 @@ def test_catch_without_a_throw_is_refused(tmp_path, capsys):
 def test_dry_run_lists_the_stages_and_runs_nothing(tmp_path, capsys):
     assert pipeline.main(["throw", "--out", str(tmp_path / "o"), "--dry-run"]) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert [l.split(":")[0] for l in lines] == ["1. reference dataset", "2. behaviour cloning + DAgger", "3. export"]
+    assert [line.split(":")[0] for line in lines] == [
+        "1. reference dataset",
+        "2. behaviour cloning + DAgger",
+        "3. export",
+    ]
     assert not (tmp_path / "o").exists()
 
 
@@ -54,16 +58,25 @@ def test_a_refit_counts_the_seconds_of_what_it_refits_and_chains_the_commands(tm
         return tmp_path / name / f"{meta['role']}.json"
 
     throw = policy("t", {"role": "throw", "pipeline": {"command": "pipe throw", "seconds": 100.0}})
-    catch = policy("c", {"role": "catch", "pipeline": {"command": "pipe catch", "seconds": 200.0,
-                                                       "chain": "pipe throw && pipe catch"}})
+    catch = policy(
+        "c",
+        {"role": "catch", "pipeline": {"command": "pipe catch", "seconds": 200.0, "chain": "pipe throw && pipe catch"}},
+    )
     (tmp_path / "out").mkdir()
     (tmp_path / "out" / "throw.json").write_text("{}")
     done = [{"name": "director", "seconds": 40.0, "command": "d"}]
-    meta = pipeline.record_pipeline(tmp_path / "out", "throw", "pipe throw-director", done, [throw, catch], refits=throw)
+    meta = pipeline.record_pipeline(
+        tmp_path / "out", "throw", "pipe throw-director", done, [throw, catch], refits=throw
+    )
     assert meta["trainingSeconds"] == 140.0 and meta["pipeline"]["seconds"] == 40.0
     assert meta["reproduce"] == "bash scripts/setup-python.sh && pipe throw && pipe catch && pipe throw-director"
 
 
 def test_throw_director_without_its_inputs_is_refused(tmp_path, capsys):
-    assert pipeline.main(["throw-director", "--base", str(tmp_path), "--catch-dir", str(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    assert (
+        pipeline.main(
+            ["throw-director", "--base", str(tmp_path), "--catch-dir", str(tmp_path), "--out", str(tmp_path / "o")]
+        )
+        == 2
+    )
     assert "is missing" in capsys.readouterr().err

@@ -7,7 +7,10 @@ from cascade_train.vec_env import EnvServerVecEnv
 
 
 def test_relative_release_term_is_added_at_release_only():
-    plain, shaped = EnvServerVecEnv("throw", 1, seed=4), RelativeReleaseReward(EnvServerVecEnv("throw", 1, seed=4), 30.0)
+    plain, shaped = (
+        EnvServerVecEnv("throw", 1, seed=4),
+        RelativeReleaseReward(EnvServerVecEnv("throw", 1, seed=4), 30.0),
+    )
     try:
         plain.reset(), shaped.reset()
         action = np.zeros((1, 3), np.float32)

@@ -14,8 +14,16 @@ from cascade_train.env_server import EnvServer, EnvServerError
 
 
 def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
-    s = rl.RLSettings(task="test-reach", minutes=0.25, num_envs=8, learning_starts=200, eval_every_s=4,
-                      eval_episodes=16, run_dir=tmp_path / "rl-test-reach-td3-s0", progress=False)
+    s = rl.RLSettings(
+        task="test-reach",
+        minutes=0.25,
+        num_envs=8,
+        learning_starts=200,
+        eval_every_s=4,
+        eval_episodes=16,
+        run_dir=tmp_path / "rl-test-reach-td3-s0",
+        progress=False,
+    )
     summary = rl.train(s)
     with (s.run_dir / "curve.csv").open() as f:
         curve = list(csv.DictReader(f))
@@ -28,13 +36,23 @@ def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
     assert meta["rlUpdates"] > 0 and meta["rlUpdates"] == summary["rlUpdates"]
     for unset in ("behaviourCloning", "warmStart", "directorDagger"):
         assert unset not in meta
-    assert meta["reproduce"].startswith("bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl test-reach")
+    assert meta["reproduce"].startswith(
+        "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl test-reach"
+    )
     assert (tmp_path / "learning-curve-rl-test-reach.png").stat().st_size > 1000
 
 
 def test_reproduce_line_parses_back_to_the_same_settings():
-    s = rl.RLSettings(task="catch", algo="ddpg", seed=3, net_arch=(64, 64), rewards={"height": 5.0},
-                      task_config='{"maxWindMps2": 3}', progress=False, minutes=7.5)
+    s = rl.RLSettings(
+        task="catch",
+        algo="ddpg",
+        seed=3,
+        net_arch=(64, 64),
+        rewards={"height": 5.0},
+        task_config='{"maxWindMps2": 3}',
+        progress=False,
+        minutes=7.5,
+    )
     args = rl.reproduce_args(s)
     assert args[0] == "catch" and "--rewards" in args
     back = rl.parse(shlex.split(" ".join(args)))

@@ -17,8 +17,25 @@ def test_grid_and_commands():
 
 
 def test_two_trial_sweep_on_local_ray(tmp_path, capsys):
-    code = sweep.main(["test-reach", "--seeds", "0", "1", "--algos", "td3", "--out", str(tmp_path),
-                       "--", "--minutes", "0.1", "--num-envs", "8", "--eval-every-s", "3"])
+    code = sweep.main(
+        [
+            "test-reach",
+            "--seeds",
+            "0",
+            "1",
+            "--algos",
+            "td3",
+            "--out",
+            str(tmp_path),
+            "--",
+            "--minutes",
+            "0.1",
+            "--num-envs",
+            "8",
+            "--eval-every-s",
+            "3",
+        ]
+    )
     table = capsys.readouterr().out
     assert code == 0, table
     with (tmp_path / "results.csv").open() as f:
