@@ -50,6 +50,29 @@ class BoundsScaler(BaseFeaturesExtractor):
         return (observations.flatten(1) - self.center) * self.inv_half_range
 
 
+class ReleaseFeatures(BoundsScaler):
+    """The throw's scaled observation plus the gap between the wanted release velocity and the
+    palm's velocity (arm frame, m/s, unscaled): the quantity the release must bring to zero,
+    given at a scale where 0.1 m/s (2 % of a 5 m/s throw) is 0.1 rather than 0.007. Fixed, so it
+    is part of the exported graph like the scaling."""
+
+    # Observation indices (src/env/observations.ts): palm velocity and wanted release velocity.
+    HAND_V = slice(2, 4)
+    WANT_V = slice(15, 17)
+
+    def __init__(self, observation_space: spaces.Box):
+        super().__init__(observation_space)
+        self._features_dim = int(np.prod(observation_space.shape)) + 2
+
+    def forward(self, observations: th.Tensor) -> th.Tensor:
+        raw = observations.flatten(1)
+        gap = raw[:, self.WANT_V] - raw[:, self.HAND_V]
+        return th.cat([(raw - self.center) * self.inv_half_range, gap], dim=1)
+
+
+FEATURES = {"bounds": BoundsScaler, "release": ReleaseFeatures}
+
+
 class EpisodeDecayNoise(VectorizedActionNoise):
     """Gaussian exploration noise whose σ falls linearly from `start` to `end` over `decay_episodes`
     finished episodes (counted over all envs), then stays at `end`. σ is in normalised action units.

@@ -18,7 +18,8 @@ import numpy as np
 import tyro
 
 from .env_server import EnvServer
-from .rl import RECIPE_REWARDS, validation_metrics
+from .outcomes import validation_metrics
+from .rl import RECIPE_REWARDS
 from .spec import committed_entry
 
 # Joint angles sit at these observation indices in both envs (src/env/observations.ts).

@@ -17,6 +17,8 @@ from pathlib import Path
 import numpy as np
 import torch as th
 
+from .outcomes import episode_success
+
 
 def read_header_and_floats(path: Path) -> tuple[dict, np.ndarray]:
     """The dataset files' layout (referenceDataset.ts, directorDataset.ts): a JSON header line,
@@ -110,7 +112,6 @@ def dagger(
     reference's actions (env server `reference` op), add them to the data, refit; `rounds` times.
     Returns per round the actor's own success on the episodes it ran and the data size."""
     from .env_server import EnvServer
-    from .train import episode_success
 
     num_envs = 32
     out = []

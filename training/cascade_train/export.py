@@ -9,6 +9,7 @@ import json
 import os
 import platform
 import warnings
+from dataclasses import fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -19,8 +20,10 @@ import torch as th
 from torch import nn
 
 from .algorithms import ALGORITHMS
+from .metadata import write_metadata
 from .onnx_fold import fold_file
 from .paths import POLICIES_DIR
+from .settings import command_line, to_argv
 from .spec import TEST_ENVS
 
 ONNX_OPSET = 17
@@ -149,7 +152,7 @@ def export_model(model, spec_entry: dict, name: str, out_dir: Path, meta: dict) 
         "parity": {"torchVsOnnxruntimeMaxAbsDiff": diff, "goldenVectors": int(golden_obs.shape[0])},
         "evaluation": None,
     }
-    (out_dir / f"{name}.json").write_text(json.dumps(metadata, indent=2) + "\n")
+    write_metadata(out_dir / f"{name}.json", metadata)
     return {"onnx": str(onnx_path), "parityMaxAbsDiff": diff}
 
 
@@ -166,52 +169,38 @@ def warmstart_counts(bc: dict, summary: dict) -> dict:
     }
 
 
+# TrainArgs fields that say where a run wrote and how it showed progress, not what it trained.
+BOOKKEEPING_FIELDS = ("resume", "run_dir", "checkpoint_every", "log_every", "export", "export_dir", "progress")
+
+
+def train_args_from_saved(args: dict):
+    """A run's TrainArgs from its checkpoint's saved `args` (JSON: paths as strings)."""
+    from .train_args import TrainArgs
+
+    known = {f.name for f in fields(TrainArgs)}
+    return TrainArgs(**{k: v for k, v in args.items() if k in known})
+
+
+def train_command(args: dict) -> str:
+    """`python -m cascade_train train ...` with the options of the saved run that are not defaults."""
+    from .train_args import TrainArgs
+
+    t = train_args_from_saved(args)
+    base = TrainArgs(task=t.task)
+    t = replace(t, **{k: getattr(base, k) for k in BOOKKEEPING_FIELDS})
+    return command_line("training/.venv/bin/python -m cascade_train train", to_argv(t, base, positional=("task",)))
+
+
 def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict | None = None) -> str:
     """The shell command that makes this run again; with `warm_args` (the args of the run whose
     warm start `--init-from` loaded) that run's command comes first."""
-    parts = ["bash scripts/setup-python.sh &&"]
+    parts = ["bash scripts/setup-python.sh"]
     if bc_command:
-        parts += [bc_command, "&&"]
+        parts.append(bc_command)
     if warm_args is not None:
-        parts += [reproduce_command(warm_args).removeprefix("bash scripts/setup-python.sh && "), "&&"]
-    parts += ["training/.venv/bin/python -m cascade_train train", args["task"]]
-    parts += ["--algo", args["algo"], "--steps", str(args["steps"]), "--seed", str(args["seed"])]
-    parts += ["--envs", str(args["num_envs"])]
-    if args.get("minutes") not in (None, "None"):
-        parts += ["--minutes", str(args["minutes"])]
-    if args.get("bc_dataset") not in (None, "None"):
-        parts += ["--bc", str(args["bc_dataset"]), "--bc-epochs", str(args["bc_epochs"])]
-        if args.get("dagger_rounds"):
-            parts += ["--dagger", str(args["dagger_rounds"]), "--dagger-episodes", str(args["dagger_episodes"])]
-            parts += ["--dagger-epochs", str(args["dagger_epochs"])]
-        if args.get("bc_release_weight", 1.0) != 1.0:
-            parts += ["--bc-release-weight", str(args["bc_release_weight"])]
-    flags = {
-        "noise_start": "--noise-start",
-        "noise_end": "--noise-end",
-        "noise_decay_episodes": "--noise-episodes",
-        "gradient_steps": "--gradient-steps",
-        "learning_starts": "--learning-starts",
-        "actor_freeze_updates": "--actor-freeze",
-        "td3bc_alpha": "--td3bc-alpha",
-        "actor_lr": "--actor-lr",
-        "critic_lr": "--critic-lr",
-        "target_policy_noise": "--target-noise",
-        "target_noise_clip": "--target-noise-clip",
-    }
-    for key, flag in flags.items():
-        value = (args.get("hp_overrides") or {}).get(key)
-        if value is not None:
-            parts += [flag, str(value)]
-    if args.get("init_from") not in (None, "None"):
-        parts += ["--init-from", str(args["init_from"])]
-    if args.get("bc_replay_labels"):
-        parts += ["--bc-replay-labels"]
-    if args.get("relative_release_weight"):
-        parts += ["--relative-release-weight", str(args["relative_release_weight"])]
-    if args.get("env_config"):
-        parts += ["--config", "'" + json.dumps(args["env_config"], separators=(",", ":")) + "'"]
-    return " ".join(parts)
+        parts.append(train_command(warm_args))
+    parts.append(train_command(args))
+    return " && ".join(parts)
 
 
 def warm_start_args(summary: dict) -> dict | None:

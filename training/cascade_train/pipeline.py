@@ -27,10 +27,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from .metadata import policy_files as metadata_files
+from .metadata import write_metadata
 from .paths import POLICIES_DIR, REPO_ROOT, RUNS_DIR
 
 PY = "training/.venv/bin/python"
-ROLE_FILES = ("{role}.onnx", "{role}.json", "{role}.golden.json")
 
 
 @dataclass
@@ -45,7 +46,7 @@ class Stage:
 
 def policy_files(role: str, folder: str) -> list[str]:
     """The three files of an exported policy (ONNX, metadata, golden vectors) in `folder`."""
-    return [f"{folder}/{f.format(role=role)}" for f in ROLE_FILES]
+    return [f"{folder}/{f}" for f in metadata_files(role)]
 
 
 def rel(path: Path) -> str:
@@ -332,7 +333,7 @@ def record_pipeline(
     full = " && ".join(chain + [command])
     meta["pipeline"] = {"command": command, "stages": done, "seconds": own, "totalSeconds": total, "chain": full}
     meta["reproduce"] = f"bash scripts/setup-python.sh && {full}"
-    meta_path.write_text(json.dumps(meta, indent=2) + "\n")
+    write_metadata(meta_path, meta)
     return meta
 
 

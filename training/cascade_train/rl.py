@@ -17,7 +17,7 @@ import csv
 import json
 import sys
 import time
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -29,7 +29,9 @@ from stable_baselines3.common.noise import NormalActionNoise, VectorizedActionNo
 from stable_baselines3.common.utils import set_random_seed
 from tqdm import tqdm
 
+from .outcomes import validation_metrics
 from .paths import RUNS_DIR
+from .settings import command_line, to_argv
 
 Task = Literal["catch", "throw", "test-reach"]
 
@@ -52,6 +54,9 @@ class RLSettings:
     """envs stepped together in one env-server message"""
     net_arch: tuple[int, ...] = (256, 256)
     """hidden layers of actor and critics"""
+    features: Literal["bounds", "release"] = "bounds"
+    """input layer: the observation scaled by its bounds; release adds the wanted-minus-palm
+    velocity gap (throw)"""
     actor_lr: float = 3e-4
     critic_lr: float = 3e-4
     gamma: float = 0.99
@@ -137,31 +142,12 @@ def env_config(s: RLSettings) -> dict[str, Any]:
 
 def reproduce_args(s: RLSettings) -> list[str]:
     """The command-line arguments that give `s` from its task's recipe (only the differences)."""
-    base = RECIPES[s.task]
-    out = [s.task]
-    for f in fields(s):
-        value, default = getattr(s, f.name), getattr(base, f.name)
-        if f.name == "task" or value == default:
-            continue
-        flag = "--" + f.name.replace("_", "-")
-        if isinstance(value, bool):
-            out.append(flag if value else "--no-" + f.name.replace("_", "-"))
-        elif isinstance(value, tuple):
-            out += [flag, *map(str, value)]
-        elif isinstance(value, dict):
-            out.append(flag)
-            for k, v in value.items():
-                out += [k, repr(float(v))]
-        elif isinstance(value, str) and f.name == "task_config":
-            out += [flag, "'" + value + "'"]
-        else:
-            out += [flag, str(value)]
-    return out
+    return to_argv(s, RECIPES[s.task], positional=("task",))
 
 
 def reproduce_command(s: RLSettings) -> str:
-    return "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl " + " ".join(
-        reproduce_args(s)
+    return command_line(
+        "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl", reproduce_args(s)
     )
 
 
@@ -203,7 +189,7 @@ def make_noise(s: RLSettings, action_dim: int) -> ScheduledNoise:
 
 
 def make_model(s: RLSettings, env):
-    from .algorithms import ALGORITHMS, BoundsScaler
+    from .algorithms import ALGORITHMS, FEATURES
 
     kwargs: dict[str, Any] = dict(
         learning_rate=s.critic_lr,
@@ -218,7 +204,7 @@ def make_model(s: RLSettings, env):
         action_noise=make_noise(s, env.action_space.shape[0]),
         policy_kwargs={
             "net_arch": {"pi": list(s.net_arch), "qf": list(s.net_arch)},
-            "features_extractor_class": BoundsScaler,
+            "features_extractor_class": FEATURES[s.features],
         },
         seed=s.seed,
         device="cpu",
@@ -231,28 +217,6 @@ def make_model(s: RLSettings, env):
     model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
     model.actor_lr, model.critic_lr = float(s.actor_lr), float(s.critic_lr)
     return model
-
-
-def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
-    """Success (catch) or release errors (throw) of validation episodes' final infos."""
-    if task == "throw":
-        e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
-        p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
-        return {
-            "relative_velocity_error": float(np.mean(e)),
-            "position_error_m": float(np.mean(p)),
-            "score": -float(np.mean(e)),
-        }
-    if task == "catch":
-        caught = np.array([bool(i.get("caught", False)) for i in ends])
-        h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
-        return {
-            "success": float(np.mean(caught)),
-            "catch_height_error_m": float(np.mean(h)) if h else float("nan"),
-            "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0),
-        }
-    ok = np.array([bool(i.get("success", False)) for i in ends])
-    return {"success": float(np.mean(ok)), "score": float(np.mean(ok))}
 
 
 class Validator:

@@ -14,7 +14,7 @@ import os
 import signal
 import time
 from collections import deque
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -26,63 +26,9 @@ from tqdm import tqdm
 
 from .algorithms import ALGORITHMS, make_model
 from .config import hyperparameters
-from .paths import RUNS_DIR
+from .outcomes import episode_success
+from .train_args import TrainArgs
 from .vec_env import EnvServerVecEnv
-
-
-@dataclass
-class TrainArgs:
-    task: str
-    """env to train on: catch, throw (or test-reach, the pipeline's test env)"""
-    algo: str = "td3"
-    """ddpg (thesis Table 1) or td3"""
-    steps: int = 300_000
-    """total env transitions (all envs together)"""
-    seed: int = 0
-    """seeds torch, numpy and the env server (env i gets seed + i)"""
-    num_envs: int = 16
-    """envs stepped together in one env-server message"""
-    resume: bool = False
-    """continue from the run's latest checkpoint"""
-    run_dir: Path | None = None
-    """where logs and checkpoints go (default training/runs/<task>-<algo>-s<seed>)"""
-    checkpoint_every: int = 20_000
-    """transitions between checkpoints"""
-    log_every: int = 2_000
-    """transitions between rows of charts.csv / losses.csv"""
-    bc_dataset: Path | None = None
-    """warm start: behaviour-clone the actor on this reference (obs, action) .npz first"""
-    bc_epochs: int = 30
-    """passes over the warm-start dataset"""
-    dagger_rounds: int = 0
-    """after cloning, DAgger rounds: run the actor, label its states with the reference, refit"""
-    dagger_episodes: int = 600
-    """episodes the actor runs per DAgger round"""
-    dagger_epochs: int = 6
-    """passes over the aggregated data per DAgger round"""
-    bc_release_weight: float = 1.0
-    """throw: weight of the release step's rows in the imitation loss (bc.sample_weights)"""
-    hp_overrides: dict = field(default_factory=dict)
-    """hyperparameters replacing config.py's (noise_start, noise_end, gradient_steps, ...)"""
-    env_config: dict = field(default_factory=dict)
-    """config object passed to every env"""
-    export: bool = True
-    """export the actor to ONNX at the end"""
-    export_dir: Path | None = None
-    """where the ONNX model and metadata go (default policies/ for catch/throw)"""
-    progress: bool = True
-    """show the progress bar"""
-    minutes: float | None = None
-    """wall-clock budget: stop (checkpoint, plot, export) once the run has trained this long"""
-    init_from: Path | None = None
-    """start from this saved model (e.g. another run's warmstart/model.zip) instead of cloning"""
-    bc_replay_labels: bool = False
-    """td3bc: the BC term also fits the reference's labels of the replay batch's states"""
-    relative_release_weight: float = 0.0
-    """throw: add −K · relative release-velocity error at release to the reward (reward_shaping.py)"""
-
-    def resolved_run_dir(self) -> Path:
-        return self.run_dir or RUNS_DIR / f"{self.task}-{self.algo}-s{self.seed}"
 
 
 def attach_bc_data(model, args: TrainArgs, server=None) -> None:
@@ -111,21 +57,6 @@ def warm_start_record(init_from: Path) -> dict:
         record["behaviourCloning"] = summary.get("behaviourCloning")
         record["seconds"] = (summary.get("behaviourCloning") or {}).get("seconds", 0.0)
     return record
-
-
-# A throw counts as a success for the progress display when its release velocity is this close.
-THROW_SUCCESS_RELATIVE_ERROR = 0.05
-
-
-def episode_success(info: dict) -> float | None:
-    """1/0 if the env's end-of-episode info says whether the task succeeded, else None."""
-    if "success" in info:
-        return float(bool(info["success"]))
-    if "caught" in info or "missed" in info:
-        return float(bool(info.get("caught", False)))
-    if "relativeVelocityError" in info:
-        return float(info["relativeVelocityError"] <= THROW_SUCCESS_RELATIVE_ERROR)
-    return None
 
 
 class TrainingMonitor(BaseCallback):
@@ -247,6 +178,7 @@ def train(args: TrainArgs) -> dict:
     """Runs (or resumes) one training run; returns a summary dict (also written to summary.json)."""
     if args.algo not in ALGORITHMS:
         raise ValueError(f"unknown --algo {args.algo!r} (choose from {', '.join(ALGORITHMS)})")
+    args.check()
     run_dir = args.resolved_run_dir()
     run_dir.mkdir(parents=True, exist_ok=True)
 

@@ -55,8 +55,17 @@ def test_reproduce_line_parses_back_to_the_same_settings():
     )
     args = rl.reproduce_args(s)
     assert args[0] == "catch" and "--rewards" in args
-    back = rl.parse(shlex.split(" ".join(args)))
-    assert back == s
+    assert rl.parse(args) == s
+    command = rl.reproduce_command(s)
+    assert shlex.split(command)[:6] == [
+        "bash",
+        "scripts/setup-python.sh",
+        "&&",
+        "training/.venv/bin/python",
+        "-m",
+        "cascade_train.rl",
+    ]
+    assert rl.parse(shlex.split(command)[6:]) == s
     assert rl.reproduce_args(rl.RECIPES["throw"]) == ["throw"]
 
 

@@ -1,12 +1,15 @@
 """CI smoke version of the pipeline: a few hundred training steps, resume, export, parity."""
 
 import json
+import shlex
 
 import numpy as np
 import onnx
 import onnxruntime as ort
+import tyro
 
-from cascade_train.train import TrainArgs, train
+from cascade_train.train import train
+from cascade_train.train_args import TrainArgs
 
 
 def test_train_resume_export_parity(tmp_path):
@@ -43,4 +46,9 @@ def test_train_resume_export_parity(tmp_path):
     for key in ("envSpecHash", "algorithm", "hyperparameters", "steps", "trainingSeconds", "machine", "reproduce"):
         assert key in meta, key
     assert meta["hyperparameters"]["gamma"] == 0.95
-    assert "--algo td3" in meta["reproduce"]
+    # The reproduce line is derived from the run's TrainArgs: only what differs from the defaults
+    # (and none of the run's own bookkeeping: run dir, export dir, progress, resume).
+    assert meta["reproduce"].endswith("python -m cascade_train train test-reach --steps 800 --envs 8")
+    argv = shlex.split(meta["reproduce"].split(" && ")[-1])[4:]
+    again = tyro.cli(TrainArgs, args=argv)
+    assert (again.task, again.algo, again.steps, again.num_envs, again.seed) == ("test-reach", "td3", 800, 8, 0)

@@ -1,0 +1,42 @@
+"""What an ended episode's final info says about the task: success for the progress display and
+the validation metrics (catch success and height error, throw release errors)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+# A throw counts as a success for the progress display when its release velocity is this close.
+THROW_SUCCESS_RELATIVE_ERROR = 0.05
+
+
+def episode_success(info: dict) -> float | None:
+    """1/0 if the env's end-of-episode info says whether the task succeeded, else None."""
+    if "success" in info:
+        return float(bool(info["success"]))
+    if "caught" in info or "missed" in info:
+        return float(bool(info.get("caught", False)))
+    if "relativeVelocityError" in info:
+        return float(info["relativeVelocityError"] <= THROW_SUCCESS_RELATIVE_ERROR)
+    return None
+
+
+def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
+    """Success (catch) or release errors (throw) of validation episodes' final infos."""
+    if task == "throw":
+        e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
+        p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
+        return {
+            "relative_velocity_error": float(np.mean(e)),
+            "position_error_m": float(np.mean(p)),
+            "score": -float(np.mean(e)),
+        }
+    if task == "catch":
+        caught = np.array([bool(i.get("caught", False)) for i in ends])
+        h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
+        return {
+            "success": float(np.mean(caught)),
+            "catch_height_error_m": float(np.mean(h)) if h else float("nan"),
+            "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0),
+        }
+    ok = np.array([bool(i.get("success", False)) for i in ends])
+    return {"success": float(np.mean(ok)), "score": float(np.mean(ok))}
