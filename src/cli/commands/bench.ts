@@ -5,7 +5,8 @@ import { createJugglerSession } from '../../control/index';
 import type { Policy } from '../../control/policy';
 import { readCpuTimes, stealPercent } from '../cpuSteal';
 import { measureThreadWakeMicros } from '../wakeLatency';
-import { loadLearnedPolicies, loadReferencePolicies, type PolicyPair } from './juggle';
+import { loadReferencePolicies, type PolicyPair } from '../../control/policyLoader';
+import { loadPolicyFolder } from '../policyFolder';
 
 const USAGE = `usage: npm run -s cli -- bench [--json] [--quick] [--controller learned|reference]
 
@@ -155,7 +156,7 @@ export async function run(argv: string[]): Promise<number> {
   const notes: string[] = [];
   const want = flags.controller === undefined ? 'learned' : String(flags.controller);
   let loaded =
-    want === 'learned' ? await loadLearnedPolicies('policies') : await loadReferencePolicies();
+    want === 'learned' ? await loadPolicyFolder('policies') : await loadReferencePolicies();
   let controller = want;
   if (!loaded.ok && flags.controller === undefined) {
     notes.push(

@@ -37,10 +37,6 @@ tossed in or put away when the count changes).
   --json             one JSON object per line on stdout, nothing else there
 Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy, 2 bad arguments.`;
 
-// Kept for src/cli/commands/bench.ts, which loads its policies through this module.
-export { loadPolicyFolder as loadLearnedPolicies } from '../policyFolder';
-export { loadReferencePolicies, type PolicyPair } from '../../control/policyLoader';
-
 function humanReport(r: JuggleReport): string {
   const lines = [
     `${r.patterns.join(' -> ')}: ${r.verdict.toUpperCase()} (${r.controller} controller)`,
