@@ -85,6 +85,9 @@ class RLSettings:
     """reward weights replacing the recipe's (names as in src/env/rewards.ts)"""
     task_config: str = "{}"
     """JSON object merged over the env's task distribution (src/env/tasks.ts)"""
+    actor_average: float = 0.0
+    """decay per vectorised step of an average of the actor's weights that is validated beside
+    the actor (0: off; 0.999 averages over about 1000 steps, 4000 updates)"""
     eval_every_s: float = 60.0
     """wall seconds between validations of the deterministic actor"""
     eval_episodes: int = 200
@@ -132,7 +135,10 @@ def env_config(s: RLSettings) -> dict[str, Any]:
     rewards = {**RECIPE_REWARDS[s.task], **s.rewards}
     if rewards:
         config["rewards"] = rewards
-    task = json.loads(s.task_config)
+    try:
+        task = json.loads(s.task_config)
+    except json.JSONDecodeError as err:
+        raise ValueError(f"--task-config is not valid JSON: {err}") from None
     if not isinstance(task, dict):
         raise ValueError("--task-config must be a JSON object")
     if task:
@@ -258,6 +264,7 @@ class Monitor(BaseCallback):
         self.last_eval = -1e9
         self.best: dict | None = None
         self.best_state: dict | None = None
+        self.ema: dict | None = None
         self.episodes = 0
         self.curve = run_dir / "curve.csv"
         self.bar = tqdm(unit="step", disable=not s.progress, dynamic_ncols=True, total=None)
@@ -266,8 +273,10 @@ class Monitor(BaseCallback):
         return time.monotonic() - self.started
 
     def validate(self) -> None:
-        self.model.actor.set_training_mode(False)
-        m = self.validator.run(self.model.actor)
+        """Validates the actor and its slow average; the better of the two may become the export."""
+        actor = self.model.actor
+        actor.set_training_mode(False)
+        m = self.validator.run(actor)
         row = {
             "env_steps": int(self.num_timesteps),
             "wall_seconds": round(self.wall(), 1),
@@ -276,18 +285,43 @@ class Monitor(BaseCallback):
             "episodes": self.episodes,
             **m,
         }
+        candidates = [(m["score"], "actor", actor.state_dict())]
+        if self.ema is not None and self.s.actor_average > 0:
+            live = {k: v.clone() for k, v in actor.state_dict().items()}
+            actor.load_state_dict(self.ema)
+            averaged = self.validator.run(actor)
+            actor.load_state_dict(live)
+            row.update({f"average_{k}": v for k, v in averaged.items()})
+            candidates.append((averaged["score"], "average", self.ema))
         new = not self.curve.exists()
         with self.curve.open("a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(row))
             if new:
                 w.writeheader()
             w.writerow(row)
-        if self.best is None or m["score"] > self.best["score"]:
-            self.best = row | {"score": m["score"]}
-            self.best_state = {k: v.clone() for k, v in self.model.actor.state_dict().items()}
-        shown = {k: f"{v:.4f}" for k, v in m.items() if k != "score"}
+        score, which, state = max(candidates, key=lambda c: c[0])
+        if self.best is None or score > self.best["score"]:
+            self.best = row | {"score": score, "exported": which}
+            self.best_state = {k: v.clone() for k, v in state.items()}
+        shown = {k: f"{v:.4f}" for k, v in row.items() if k in m or k.startswith("average_")}
+        shown = {k: v for k, v in shown.items() if not k.endswith("score")}
         self.bar.set_postfix(shown)
         self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] validation: {shown}")
+
+    def update_average(self) -> None:
+        """Exponential moving average of the actor's weights (Polyak averaging for evaluation):
+        the actor's own weights jitter from update to update, their average much less."""
+        d = self.s.actor_average
+        if d <= 0 or self.model._n_updates == 0:
+            return
+        current = self.model.actor.state_dict()
+        if self.ema is None:
+            self.ema = {k: v.detach().clone() for k, v in current.items()}
+            return
+        with th.no_grad():
+            for k, v in current.items():
+                if v.dtype.is_floating_point:
+                    self.ema[k].mul_(d).add_(v, alpha=1 - d)
 
     def _on_training_start(self) -> None:
         self.started = time.monotonic()
@@ -297,6 +331,7 @@ class Monitor(BaseCallback):
     def _on_step(self) -> bool:
         self.episodes += int(np.sum(self.locals["dones"]))
         self.bar.update(self.training_env.num_envs)
+        self.update_average()
         if self.wall() - self.last_eval >= self.s.eval_every_s:
             self.validate()
             self.last_eval = self.wall()

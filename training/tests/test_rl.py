@@ -95,3 +95,28 @@ def test_unknown_reward_key_stops_with_one_line(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1
     assert len(err) == 1 and "rewards.heigth is not a reward weight" in err[0], err
+
+
+def policies_snapshot() -> dict[str, float]:
+    from cascade_train.paths import POLICIES_DIR
+
+    return {p.name: p.stat().st_mtime_ns for p in POLICIES_DIR.iterdir()}
+
+
+def test_stale_spec_and_dead_server_stop_with_one_line_and_leave_policies(monkeypatch, capsys, tmp_path):
+    import cascade_train.spec as spec
+
+    before = policies_snapshot()
+    real = spec.committed_entry
+    monkeypatch.setattr(spec, "committed_entry", lambda env: {**real(env), "hash": "0" * 64})
+    args = ["catch", "--minutes", "0.01", "--no-progress", "--install", "--run-dir", str(tmp_path / "a")]
+    assert rl.main(args) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "policies/env-spec.json has hash 000" in err[0], err
+    monkeypatch.setattr(spec, "committed_entry", real)
+
+    monkeypatch.setenv("CASCADE_NODE", "/bin/false")
+    assert rl.main(args) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("cascade_train.rl: env server"), err
+    assert policies_snapshot() == before
