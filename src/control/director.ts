@@ -7,16 +7,15 @@ import type { SceneSnapshot } from '../sim/snapshot';
 import type { Policy } from './policy';
 import type { JugglerSession, SessionEvent, SessionStats } from './session';
 import { createBeatClock, type BeatClock } from './directorClock';
-import {
-  patternSegment,
-  runPlan,
-  ThrowPlan,
-  type BallSlot,
-  type PlannedThrow,
-  type PlanSegment,
-} from './directorPlan';
+import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './directorPlan';
+import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './directorSwitch';
 import { startupPlan, type FedBall } from './directorStartup';
-import { ballisticPositionM, ballisticVelocityMps, throwVelocityMps } from './directorTargets';
+import {
+  ballisticPositionM,
+  ballisticVelocityMps,
+  BODY_REACH_MPS,
+  throwVelocityMps,
+} from './directorTargets';
 import type { DirectorTransition } from './directorTransition';
 import type { DirectorWorld } from './directorWorld';
 import { unsupportedReason } from './verdict';
@@ -39,6 +38,13 @@ const BUSY_HAND_MARGIN_S = 0.1;
 const MIN_DWELL_S = 0.08;
 /** A late throw's flight is shortened to land on time, but never below this fraction of nominal. */
 const LATE_MIN_FLIGHT_FRACTION = 0.6;
+/**
+ * The most balls siteswap can take a juggler to one at a time: going from 32 to 33 balls needs a
+ * throw of 33, the one value with no character (its letter is the cross mark x).
+ */
+export const NOTATION_MAX_BALLS = 32;
+/** A switch that does not fit at the next period boundary is tried at this many boundaries. */
+const SWITCH_BOUNDARY_TRIES = 4;
 
 /** The notation services the director uses (the siteswap library, wired by the session factory). */
 export interface DirectorNotation {
@@ -70,6 +76,8 @@ export interface DirectorConfig {
   handAcrossOnes?: boolean;
   /** Keep at most this many events between drains (the CLI drains rarely). */
   maxQueuedEvents?: number;
+  /** Fastest release the body makes, m/s, which caps addBall (default BODY_REACH_MPS). */
+  reachMps?: number;
 }
 
 type BallStatus = 'pending' | 'air' | 'held' | 'stored' | 'dropped';
@@ -91,6 +99,18 @@ interface PendingFeed {
   positionM: [number, number];
   velocityMps: [number, number];
   record: ThrowRecord;
+}
+
+/**
+ * A committed switch whose first beat is still ahead: a newer request replaces it (so quick
+ * changes never queue up), undoing its plan and taking back the balls it tossed in.
+ */
+interface PendingSwitch {
+  startBeat: number;
+  planBefore: ThrowPlan;
+  patternBefore: Pattern;
+  /** The new balls it feeds in (spawned ones carry their ball id in record.ball). */
+  feeds: PendingFeed[];
 }
 
 interface LateThrow {
@@ -148,6 +168,9 @@ export class Director implements JugglerSession {
   private readonly catchArms: Hand[] = [];
   private readonly throwArms: Hand[] = [];
   private maxThrow: number;
+  private pendingSwitch: PendingSwitch | null = null;
+  private readonly reachMps: number;
+  private readonly handPeriodS: number;
 
   constructor(config: DirectorConfig) {
     this.world = config.world;
@@ -159,6 +182,8 @@ export class Director implements JugglerSession {
     this.oneEarlyS = config.oneEarlyS ?? ONE_EARLY_S;
     this.handAcrossOnes = config.handAcrossOnes ?? false;
     this.maxQueuedEvents = config.maxQueuedEvents ?? 10_000;
+    this.reachMps = config.reachMps ?? BODY_REACH_MPS;
+    this.handPeriodS = config.handPeriodS;
     const why = unsupportedReason(config.pattern);
     if (why) throw new RangeError(why);
     this.catchObs = new Float32Array(2 * this.world.catchObsSize);
@@ -184,7 +209,7 @@ export class Director implements JugglerSession {
   }
 
   /** Schedules a ball to enter along the virtual throw `f` (clipped to start no earlier than now). */
-  private queueFeed(f: FedBall): void {
+  private queueFeed(f: FedBall): PendingFeed {
     const releaseS = this.clock.timeOfBeat(f.beat);
     const flightTimeS = this.flightS(f, this.clock.timeOfBeat(f.beat));
     const releaseM = this.world.throwPointM(f.hand);
@@ -209,13 +234,15 @@ export class Director implements JugglerSession {
       catchPointM,
       fed: true,
     };
-    this.feeds.push({
+    const feed: PendingFeed = {
       spawnTimeS: spawnS,
       positionM: ballisticPositionM(releaseM, v0, dt, this.windMps2, g),
       velocityMps: ballisticVelocityMps(v0, dt, this.windMps2, g),
       record,
-    });
+    };
+    this.feeds.push(feed);
     this.feeds.sort((a, b) => a.spawnTimeS - b.spawnTimeS);
+    return feed;
   }
 
   private spawnFeeds(): void {
@@ -612,9 +639,9 @@ export class Director implements JugglerSession {
     return this.pattern;
   }
 
-  /** Balls in play: held, in the air, or waiting to be fed in. */
+  /** Balls on stage: held or in the air (not those still waiting to be fed in). */
   liveBalls(): number {
-    let n = this.feeds.length;
+    let n = 0;
     for (const b of this.balls.values()) if (b.status === 'air' || b.status === 'held') n++;
     return n;
   }
@@ -630,14 +657,78 @@ export class Director implements JugglerSession {
     this.world.setWind(windMps2);
   }
 
-  /** Where every ball in play is due next, for the plan checks. */
-  private currentSlots(): BallSlot[] {
+  /** Where every ball in play is due next, for the plan checks (leaving out `without`'s balls). */
+  private currentSlots(without: readonly PendingFeed[] = []): BallSlot[] {
+    const skip = new Set(without.map((f) => f.record));
     const slots: BallSlot[] = [];
-    for (const b of this.balls.values())
-      if (b.status === 'air' || b.status === 'held') slots.push({ hand: b.hand, beat: b.dueBeat });
+    for (const b of this.balls.values()) {
+      if (!(b.status === 'air' || b.status === 'held') || (b.last && skip.has(b.last))) continue;
+      // A 1 released early for a beat not executed yet is still that beat's ball, for the plan.
+      const early = b.status === 'air' && b.last && !b.last.fed && b.last.beat >= this.nextBeat;
+      slots.push(
+        early ? { hand: b.last!.hand, beat: b.last!.beat } : { hand: b.hand, beat: b.dueBeat },
+      );
+    }
     for (const f of this.feeds)
-      slots.push({ hand: f.record.dest, beat: f.record.beat + f.record.value });
+      if (!skip.has(f.record))
+        slots.push({ hand: f.record.dest, beat: f.record.beat + f.record.value });
     return slots;
+  }
+
+  /** Balls whose flight is already fixed (in the air, or fed in later), leaving out `without`'s. */
+  private airborneBalls(without: readonly PendingFeed[] = []): AirborneBall[] {
+    const skip = new Set(without.map((f) => f.record));
+    const out: AirborneBall[] = [];
+    for (const b of this.balls.values())
+      if (b.status === 'air' && !(b.last && skip.has(b.last)))
+        out.push({ hand: b.hand, beat: b.dueBeat, catchTimeS: b.catchTimeS });
+    for (const f of this.feeds)
+      if (!skip.has(f.record))
+        out.push({
+          hand: f.record.dest,
+          beat: f.record.beat + f.record.value,
+          catchTimeS: f.record.releaseTimeS + f.record.plannedFlightS,
+        });
+    return out;
+  }
+
+  /**
+   * The pending switch if a new one may replace it: none of its beats has come (the next beat,
+   * being prepared, is never changed) and none of its new balls has been caught yet.
+   */
+  private replaceablePending(): PendingSwitch | null {
+    const p = this.pendingSwitch;
+    if (!p || p.startBeat < this.nextBeat + 1) return null;
+    for (const f of p.feeds) {
+      if (f.record.ball < 0) continue;
+      const book = this.balls.get(f.record.ball);
+      if (book && book.status !== 'air') return null;
+    }
+    return p;
+  }
+
+  /** Undoes a pending switch: its plan, its pattern, its new balls (taken back by the helper). */
+  private undoPending(p: PendingSwitch): void {
+    this.plan.restore(p.planBefore);
+    this.pattern = p.patternBefore;
+    for (const f of p.feeds) {
+      const i = this.feeds.indexOf(f);
+      if (i >= 0) {
+        this.feeds.splice(i, 1);
+        continue;
+      }
+      const book = this.balls.get(f.record.ball);
+      if (!book || book.status !== 'air') continue;
+      this.world.storeBall(book.id);
+      book.status = 'stored';
+      this.emit({
+        timeS: this.world.timeS,
+        kind: 'ball-removed',
+        ball: book.id,
+        message: `ball ${book.id}, tossed in for a switch that was replaced, is taken back`,
+      });
+    }
+    this.pendingSwitch = null;
   }
 
   /**
@@ -648,84 +739,59 @@ export class Director implements JugglerSession {
   private switchTo(to: Pattern, label: string): { ok: true } | { ok: false; message: string } {
     const why = unsupportedReason(to);
     if (why) return { ok: false, message: why };
-    const from = this.plan.last().pattern ?? this.pattern;
-    const startBeat = this.plan.nextPhaseZeroBeat(this.nextBeat + 1);
-    const tr = this.notation.transition(from, to, (startBeat & 1) as 0 | 1);
-    if (!tr.ok) return { ok: false, message: tr.message };
-    const segments: PlanSegment[] = [];
-    if (tr.beats > 0)
-      segments.push({
-        label: `transition ${from.normalized} -> ${to.normalized}`,
+    // A switch not begun yet is replaced: plan from where the juggle stood before it.
+    const pending = this.replaceablePending();
+    const basePlan = pending ? pending.planBefore : this.plan;
+    const from = basePlan.last().pattern ?? (pending ? pending.patternBefore : this.pattern);
+    const slots = this.currentSlots(pending?.feeds);
+    const airborne = this.airborneBalls(pending?.feeds);
+    // The next period boundary, or a later one when a switch there does not fit (a ball already
+    // in the air would land in a hand still busy, a hand would hold two balls); the first reason
+    // is given when none of them fits.
+    const lastLanding = Math.max(this.nextBeat, ...airborne.map((b) => b.beat));
+    let startBeat = basePlan.nextPhaseZeroBeat(this.nextBeat + 1);
+    let planned: SwitchPlan | null = null;
+    let refusal: { ok: false; message: string } | null = null;
+    for (let tries = 0; tries < SWITCH_BOUNDARY_TRIES || startBeat <= lastLanding; tries++) {
+      const p = planSwitch({
+        basePlan,
+        from,
+        to,
         startBeat,
-        period: tr.beats,
-        repeats: 1,
-        // Hands as the library wrote them (it already alternates async beats from startParity).
-        sync: true,
-        throws: tr.throws
-          .filter((t) => t.value > 0 || t.event === 'remove')
-          .map((t) => ({
-            beat: t.beat,
-            hand: t.hand,
-            value: t.value,
-            dest: t.dest,
-            store: t.event === 'remove' ? true : undefined,
-          })),
+        transition: this.notation.transition(from, to, (startBeat & 1) as 0 | 1),
+        slots,
+        fromBeat: this.nextBeat,
       });
-    const toStart = startBeat + tr.beats;
-    if (to.schedule.sync && toStart % 2 !== 0)
-      return {
-        ok: false,
-        message: `the transition from ${from.normalized} to ${to.normalized} would start the sync pattern on an odd beat`,
-      };
-    segments.push(patternSegment(to, toStart));
-    // Dry run on a copy of the plan: which slots are left when the new pattern starts?
-    const trial = this.plan.clone();
-    trial.switchAt(
-      startBeat,
-      segments.map((s) => ({ ...s })),
-    );
-    const added: BallSlot[] = tr.throws
-      .filter((t) => t.event === 'add')
-      .map((t) => ({ hand: t.hand, beat: startBeat + t.beat }));
-    const now = runPlan(trial, [...this.currentSlots(), ...added], this.nextBeat, toStart);
-    const wanted = startupPlan(
-      new ThrowPlan(patternSegment(to, toStart)),
-      to.maxThrow + 2,
-      toStart,
-    );
-    const wantedSlots = [
-      ...wanted.held.map((h) => ({ hand: h.hand, beat: h.beat })),
-      ...wanted.fed.map((f) => ({ hand: f.dest, beat: f.landBeat })),
-    ];
-    const key = (s: BallSlot) => `${s.hand}@${s.beat}`;
-    const have = new Map<string, number>();
-    for (const s of now.slots) have.set(key(s), (have.get(key(s)) ?? 0) + 1);
-    const missing: BallSlot[] = [];
-    for (const s of wantedSlots) {
-      const k = key(s);
-      const c = have.get(k) ?? 0;
-      if (c > 0) have.set(k, c - 1);
-      else missing.push(s);
+      const busy = p.ok
+        ? busyHandLanding(p.trial, startBeat, airborne, (b) => this.clock.timeOfBeat(b))
+        : null;
+      if (p.ok && busy === null) {
+        planned = p;
+        break;
+      }
+      refusal ??= p.ok
+        ? {
+            ok: false,
+            message: `the transition from ${from.normalized} to ${to.normalized} would land a ball in a busy hand on beat ${busy}`,
+          }
+        : p;
+      startBeat = basePlan.nextPhaseZeroBeat(startBeat + 1);
     }
-    const extra = [...have.values()].reduce((a, b) => a + b, 0);
-    if (now.problems.length > 0 || extra > 0 || missing.length > 0)
-      return {
-        ok: false,
-        message: `the transition from ${from.normalized} to ${to.normalized} does not fit the balls in play${
-          now.problems.length > 0
-            ? ` (beat ${now.problems[0].beat}: ${now.problems[0].message})`
-            : ''
-        }`,
-      };
+    if (!planned) return refusal!;
+    const { segments, added } = planned;
+    if (pending) this.undoPending(pending);
+    const planBefore = this.plan.clone();
+    const patternBefore = this.pattern;
     this.plan.switchAt(startBeat, segments);
-    this.maxThrow = Math.max(this.maxThrow, to.maxThrow, ...tr.throws.map((t) => t.value));
+    this.maxThrow = Math.max(this.maxThrow, to.maxThrow, ...planned.throwValues);
     this.pattern = to;
+    const feeds: PendingFeed[] = [];
     for (const s of added) {
       // A helper tosses the new ball into the free slot, as a throw of the new pattern's height.
       const value = Math.max(3, to.balls);
       const beat = s.beat - value;
       const hand = (value % 2 === 0 ? s.hand : 1 - s.hand) as Hand;
-      this.queueFeed({ beat, hand, value, dest: s.hand, landBeat: s.beat });
+      feeds.push(this.queueFeed({ beat, hand, value, dest: s.hand, landBeat: s.beat }));
       this.emit({
         timeS: this.world.timeS,
         kind: 'ball-added',
@@ -733,11 +799,12 @@ export class Director implements JugglerSession {
         message: `a new ball is tossed to the ${handName(s.hand)} hand for beat ${s.beat}`,
       });
     }
+    this.pendingSwitch = { startBeat, planBefore, patternBefore, feeds };
     this.emit({
       timeS: this.world.timeS,
       kind: 'pattern',
       message: `${label}: ${from.normalized} -> ${to.normalized} at beat ${startBeat}${
-        tr.beats > 0 ? ` (${tr.text})` : ''
+        planned.beats > 0 ? ` (${planned.text})` : ''
       }`,
     });
     return { ok: true };
@@ -750,17 +817,48 @@ export class Director implements JugglerSession {
     return this.switchTo(r.pattern, 'pattern switch');
   }
 
+  /**
+   * The most balls addBall goes to, and why no more: the first basic pattern whose throw needs a
+   * release faster than the body's reach at this hand period, or the notation's limit.
+   */
+  ballLimit(): { balls: number; reason: string } {
+    const from = this.world.throwPointM(0);
+    for (let n = 3; n <= NOTATION_MAX_BALLS; n++) {
+      const to = this.world.catchPointM((n % 2) as Hand);
+      const v = throwVelocityMps(
+        from,
+        to,
+        this.notation.timing(n).flightTimeS,
+        this.world.gravityMps2,
+      );
+      const speed = Math.hypot(v[0], v[1]);
+      if (speed > this.reachMps)
+        return {
+          balls: n - 1,
+          reason: `${n - 1} balls is the most this body juggles at a ${this.handPeriodS} s hand period: the ${n} of ${n} balls needs ${speed.toFixed(1)} m/s at release, beyond its reach of about ${this.reachMps.toFixed(1)} m/s`,
+        };
+    }
+    return {
+      balls: NOTATION_MAX_BALLS,
+      reason: `${NOTATION_MAX_BALLS} balls is the most: going to ${NOTATION_MAX_BALLS + 1} would need a throw of ${NOTATION_MAX_BALLS + 1}, which siteswap cannot write`,
+    };
+  }
+
+  /** Goes to the basic pattern of one ball more than the pattern juggled (or switched to) now. */
   addBall(): { ok: true } | { ok: false; message: string } {
-    const to = this.notation.basic(this.liveBalls() + 1);
-    if (!to) return { ok: false, message: 'no basic pattern for that many balls' };
+    const n = this.pattern.balls;
+    const limit = this.ballLimit();
+    if (n >= limit.balls) return { ok: false, message: `cannot add a ball: ${limit.reason}` };
+    const to = this.notation.basic(n + 1);
+    if (!to) return { ok: false, message: `there is no basic pattern of ${n + 1} balls` };
     return this.switchTo(to, 'ball added');
   }
 
   removeBall(): { ok: true } | { ok: false; message: string } {
-    const n = this.liveBalls();
+    const n = this.pattern.balls;
     if (n <= 1) return { ok: false, message: 'there is no ball to put away' };
     const to = this.notation.basic(n - 1);
-    if (!to) return { ok: false, message: 'no basic pattern for that many balls' };
+    if (!to) return { ok: false, message: `there is no basic pattern of ${n - 1} balls` };
     return this.switchTo(to, 'ball removed');
   }
 }

@@ -1,6 +1,6 @@
 // The director's notation services over the siteswap library: parsing with readable messages,
 // the thesis's timing (eq. 2.1) for the session's hand period and dwell ratio, basic patterns.
-import { parseSiteswap, throwTiming, throwValueChar } from '../siteswap';
+import { canWriteThrowValue, parseSiteswap, throwTiming, throwValueChar } from '../siteswap';
 import type { Pattern } from '../siteswap/types';
 import type { DirectorNotation } from './director';
 import { directorTransition } from './directorTransition';
@@ -30,7 +30,8 @@ export function createDirectorNotation(settings: TimingSettings): DirectorNotati
     },
     transition: directorTransition,
     basic(balls) {
-      if (!Number.isInteger(balls) || balls < 1 || balls > 35) return null;
+      // 33 has no character of its own (its letter is the cross mark x).
+      if (balls < 1 || !canWriteThrowValue(balls)) return null;
       const r = parseSiteswap(throwValueChar(balls));
       return r.ok ? (r.value as Pattern) : null;
     },

@@ -116,6 +116,14 @@ export class ThrowPlan {
     return copy;
   }
 
+  /** Takes over `other`'s segments (undoing a switch from a clone made before it). */
+  restore(other: ThrowPlan): void {
+    this.segments.length = 0;
+    for (const s of other.segments) this.segments.push({ ...s });
+    this.cache.clear();
+    this.version++;
+  }
+
   /** The segments in order (read-only view). */
   list(): readonly PlanSegment[] {
     return this.segments;
@@ -241,6 +249,8 @@ export function runPlan(
 ): { slots: BallSlot[]; problems: PlanCheckProblem[] } {
   let live = slots.map((s) => ({ ...s }));
   const problems: PlanCheckProblem[] = [];
+  // A hand holding a ball through a beat (a 2 to itself) has no room for another on that beat.
+  const holdingThrough: [number, number] = [Number.NaN, Number.NaN];
   for (let b = fromBeat; b < toBeat; b++) {
     const planned = plan.throwsAt(b);
     const next: BallSlot[] = [];
@@ -249,6 +259,9 @@ export function runPlan(
       const entry = planned.find((t) => t.hand === hand);
       if (due.length > 1)
         problems.push({ beat: b, hand, message: `${due.length} balls due in one hand at once` });
+      if (holdingThrough[hand] === b && due.length > 0)
+        problems.push({ beat: b, hand, message: 'a ball arrives in a hand that holds another' });
+      if (entry?.kind === 'hold' && due.length > 0) holdingThrough[hand] = b + 1;
       if (entry && due.length === 0)
         problems.push({
           beat: b,

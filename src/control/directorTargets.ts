@@ -4,6 +4,13 @@
 export const GRAVITY_MPS2 = 9.81;
 
 /**
+ * Fastest release this body makes within its torque limits, m/s, as measured in the juggle with the
+ * reference controller (docs/director.md): asked for 10.55 (a 10) it gave 10.4, for 11.8 (an 11)
+ * 10.8, for 13.0 (a 12) 10.4. Throws that need more fall short.
+ */
+export const BODY_REACH_MPS = 10.5;
+
+/**
  * Velocity (m/s, world frame) that carries a ball from `releaseM` to `catchM` in `flightTimeS`
  * under gravity and a horizontal wind: v_x = (Δx − w·T²/2) / T, v_y = Δy / T + g·T / 2. With
  * Δy = 0 and no wind this is exactly the thesis's eq. 2.2 (v_y = 9.81·T/2) and eq. 2.3 (v_x = D/T).

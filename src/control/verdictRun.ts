@@ -5,7 +5,7 @@ import type { Pattern } from '../siteswap/types';
 import { defaultJugglerDef, type JugglerDef } from '../sim';
 import { createJugglerSession } from './index';
 import { createDirectorNotation } from './directorNotation';
-import { throwVelocityMps } from './directorTargets';
+import { BODY_REACH_MPS, throwVelocityMps } from './directorTargets';
 import type { Policy } from './policy';
 import type { SessionEvent, SessionOptions } from './session';
 import {
@@ -19,12 +19,8 @@ import {
 } from './verdict';
 import type { DropDiagnosis } from './verdictDiagnosis';
 
-/**
- * Fastest release this body makes within its torque limits, m/s, as measured in the juggle with the
- * reference controller (docs/director.md): asked for 10.55 (a 10) it gave 10.4, for 11.8 (an 11)
- * 10.8, for 13.0 (a 12) 10.4. Throws that need more fall short.
- */
-export const BODY_REACH_MPS = 10.5;
+/** Fastest release this body makes, m/s (defined beside the throw targets). */
+export { BODY_REACH_MPS };
 
 export interface JuggleRequest {
   patterns: string[];
