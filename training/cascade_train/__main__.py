@@ -34,6 +34,12 @@ class ExportArgs:
 class PlotArgs:
     task: tyro.conf.Positional[str]
     """redraw the learning curves of this task's runs"""
+    rl: bool = False
+    """the RL runs' validation curves (curve.csv of rl-<task>-* runs) instead of charts.csv"""
+    runs: Path | None = None
+    """the folder holding the runs (default training/runs; e.g. a sweep's folder)"""
+    out: Path | None = None
+    """the PNG to write (default docs/learning-curve[-rl]-<task>.png for training/runs)"""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,9 +62,11 @@ def main(argv: list[str] | None = None) -> int:
             print(json.dumps(export_run(a.run_dir, a.export_dir, warmstart=a.warmstart)))
         else:
             from .paths import RUNS_DIR
-            from .plot import plot_learning_curves
+            from .plot import plot_learning_curves, plot_rl_curves
 
-            print(plot_learning_curves(tyro.cli(PlotArgs, args=rest, prog=prog).task, RUNS_DIR))
+            a = tyro.cli(PlotArgs, args=rest, prog=prog)
+            plot = plot_rl_curves if a.rl else plot_learning_curves
+            print(plot(a.task, a.runs or RUNS_DIR, a.out))
         return 0
     except (EnvServerDied, EnvServerError, SpecMismatch, FileNotFoundError, ValueError) as err:
         print(f"cascade_train: {one_line(err)}", file=sys.stderr)

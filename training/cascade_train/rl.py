@@ -1,4 +1,4 @@
-"""`python -m cascade_train.rl catch|throw [--algo td3|ddpg] [--seed S] [--minutes M] ...`
+"""`python -m cascade_train.rl catch|throw [--algo td3|ddpg] [--seed S] [--steps N] ...`
 
 Reinforcement learning from the reward alone: no reference-controller labels, no cloning, no warm
 start. The env server is started with --no-reference, so a reference query cannot happen; the
@@ -6,8 +6,8 @@ count (0) goes into the policy metadata as `referenceQueries`.
 
 Readable top to bottom: settings (one typed dataclass, the CLI is made from it by tyro, and the
 reproduce line is derived from it) -> seeding -> env servers (training, validation) -> model ->
-learn, with the deterministic actor validated on fixed fresh episodes every `eval_every_s` wall
-seconds (curve.csv: env steps, wall seconds, success or error) -> the best validated actor
+learn, with the deterministic actor validated on fixed fresh episodes every `eval_every`
+env steps (curve.csv: env steps, wall seconds, success or error) -> the best validated actor
 exported to ONNX with its metadata -> the learning curve PNG.
 """
 
@@ -46,10 +46,10 @@ class RLSettings:
     """TD3 (clipped double Q, delayed actor, target smoothing) or DDPG (as in the thesis)"""
     seed: int = 0
     """seeds torch, numpy and the training envs (env i gets seed + i)"""
-    minutes: float = 12.0
-    """wall-clock budget of the learning loop, validation included"""
-    max_steps: int = 10_000_000
-    """stop earlier after this many env transitions (all envs together)"""
+    steps: int = 300_000
+    """the budget: env transitions (all envs together); with a seed, a run is deterministic"""
+    minutes: float = 45.0
+    """a wall-clock cap on top (validation included): a run it cuts short is not reproducible"""
     num_envs: int = 16
     """envs stepped together in one env-server message"""
     net_arch: tuple[int, ...] = (256, 256)
@@ -85,11 +85,11 @@ class RLSettings:
     """reward weights replacing the recipe's (names as in src/env/rewards.ts)"""
     task_config: str = "{}"
     """JSON object merged over the env's task distribution (src/env/tasks.ts)"""
-    actor_average: float = 0.0
+    actor_average: float = 0.999
     """decay per vectorised step of an average of the actor's weights that is validated beside
-    the actor (0: off; 0.999 averages over about 1000 steps, 4000 updates)"""
-    eval_every_s: float = 60.0
-    """wall seconds between validations of the deterministic actor"""
+    the actor (0: off; 0.999 averages over about 1000 vectorised steps, 4000 updates)"""
+    eval_every: int = 20_000
+    """env transitions between validations of the deterministic actor"""
     eval_episodes: int = 200
     eval_seed: int = 4242
     """validation episodes are reset with seeds eval_seed·1000 + i (training uses seed + i)"""
@@ -118,14 +118,14 @@ RECIPES: dict[str, RLSettings] = {
     "catch": RLSettings(task="catch"),
     "throw": RLSettings(
         task="throw",
-        minutes=40.0,
+        steps=900_000,
         noise="per-env",
         noise_start=0.005,
         noise_end=0.1,
         target_noise=0.02,
         target_noise_clip=0.05,
     ),
-    "test-reach": RLSettings(task="test-reach", minutes=0.5, learning_starts=200, eval_every_s=5, eval_episodes=16),
+    "test-reach": RLSettings(task="test-reach", steps=12_000, learning_starts=200, eval_every=2_000, eval_episodes=16),
 }
 
 
@@ -261,7 +261,8 @@ class Monitor(BaseCallback):
         super().__init__()
         self.s, self.validator, self.run_dir = s, validator, run_dir
         self.started = time.monotonic()
-        self.last_eval = -1e9
+        self.last_eval = 0
+        self.cut_short = False
         self.best: dict | None = None
         self.best_state: dict | None = None
         self.ema: dict | None = None
@@ -286,13 +287,16 @@ class Monitor(BaseCallback):
             **m,
         }
         candidates = [(m["score"], "actor", actor.state_dict())]
-        if self.ema is not None and self.s.actor_average > 0:
-            live = {k: v.clone() for k, v in actor.state_dict().items()}
-            actor.load_state_dict(self.ema)
-            averaged = self.validator.run(actor)
-            actor.load_state_dict(live)
+        if self.s.actor_average > 0:
+            # Same columns in every row: before the first update there is no average yet (NaN).
+            averaged = dict.fromkeys(m, float("nan"))
+            if self.ema is not None:
+                live = {k: v.clone() for k, v in actor.state_dict().items()}
+                actor.load_state_dict(self.ema)
+                averaged = self.validator.run(actor)
+                actor.load_state_dict(live)
+                candidates.append((averaged["score"], "average", self.ema))
             row.update({f"average_{k}": v for k, v in averaged.items()})
-            candidates.append((averaged["score"], "average", self.ema))
         new = not self.curve.exists()
         with self.curve.open("a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(row))
@@ -326,16 +330,19 @@ class Monitor(BaseCallback):
     def _on_training_start(self) -> None:
         self.started = time.monotonic()
         self.validate()  # the untrained actor: where the curve starts
-        self.last_eval = self.wall()
+        self.last_eval = self.num_timesteps
 
     def _on_step(self) -> bool:
         self.episodes += int(np.sum(self.locals["dones"]))
         self.bar.update(self.training_env.num_envs)
         self.update_average()
-        if self.wall() - self.last_eval >= self.s.eval_every_s:
+        if self.num_timesteps - self.last_eval >= self.s.eval_every:
             self.validate()
-            self.last_eval = self.wall()
-        return self.wall() < 60 * self.s.minutes and self.num_timesteps < self.s.max_steps
+            self.last_eval = self.num_timesteps
+        if self.wall() >= 60 * self.s.minutes:
+            self.cut_short = True
+            return False
+        return True
 
     def _on_training_end(self) -> None:
         self.validate()
@@ -359,7 +366,7 @@ def train(s: RLSettings) -> dict:
         model = make_model(s, env)
         monitor = Monitor(s, validator, run_dir)
         try:
-            model.learn(total_timesteps=s.max_steps, callback=monitor, log_interval=None)
+            model.learn(total_timesteps=s.steps, callback=monitor, log_interval=None)
         except KeyboardInterrupt:
             print("\ninterrupted: exporting the best actor so far", flush=True)
         wall = monitor.wall()
@@ -375,6 +382,7 @@ def train(s: RLSettings) -> dict:
             "rlUpdates": int(model._n_updates),
             "referenceQueries": reference_queries,
             "trainingSeconds": round(wall, 1),
+            "cutShortByMinutes": monitor.cut_short,
             "hyperparameters": json.loads(json.dumps(asdict(s), default=str)),
             "trainingEnvConfig": config,
             "validation": monitor.best,

@@ -7,7 +7,7 @@ the trials go to that cluster (every node needs this repository and its training
 same path). The trials' results are gathered into one table: `<out>/results.csv` and a markdown
 table on stdout. Needs the optional extra: `pip install -e 'training[sweep]'`.
 
-Everything after `--` is passed to every trial's rl command (e.g. `-- --minutes 12 --net-arch 128 128`);
+Everything after `--` is passed to every trial's rl command (e.g. `-- --steps 200000 --net-arch 128 128`);
 `--grid NAME=V1,V2` adds a grid axis over an RL setting (e.g. `--grid actor_lr=1e-4,3e-4`).
 """
 
@@ -115,8 +115,12 @@ def run(s: SweepSettings) -> list[dict]:
     if s.address:
         ray.init(address=s.address, log_to_driver=False)
     else:
+        # A local Ray on the loopback address only: nothing of it is reachable from outside.
         ray.init(
-            num_cpus=max(1, int(s.max_concurrent * s.cpus_per_trial)), include_dashboard=False, log_to_driver=False
+            num_cpus=max(1, int(s.max_concurrent * s.cpus_per_trial)),
+            include_dashboard=False,
+            log_to_driver=False,
+            _node_ip_address="127.0.0.1",
         )
     try:
         tuner = tune.Tuner(

@@ -16,10 +16,10 @@ from cascade_train.env_server import EnvServer, EnvServerError
 def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
     s = rl.RLSettings(
         task="test-reach",
-        minutes=0.25,
+        steps=6_000,
         num_envs=8,
         learning_starts=200,
-        eval_every_s=4,
+        eval_every=1_500,
         eval_episodes=16,
         run_dir=tmp_path / "rl-test-reach-td3-s0",
         progress=False,
@@ -91,7 +91,7 @@ def test_reference_requests_are_refused():
 
 
 def test_unknown_reward_key_stops_with_one_line(capsys):
-    code = rl.main(["catch", "--rewards", "heigth", "1", "--minutes", "0.01", "--no-progress"])
+    code = rl.main(["catch", "--rewards", "heigth", "1", "--steps", "100", "--no-progress"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1
     assert len(err) == 1 and "rewards.heigth is not a reward weight" in err[0], err
@@ -109,7 +109,7 @@ def test_stale_spec_and_dead_server_stop_with_one_line_and_leave_policies(monkey
     before = policies_snapshot()
     real = spec.committed_entry
     monkeypatch.setattr(spec, "committed_entry", lambda env: {**real(env), "hash": "0" * 64})
-    args = ["catch", "--minutes", "0.01", "--no-progress", "--install", "--run-dir", str(tmp_path / "a")]
+    args = ["catch", "--steps", "100", "--no-progress", "--install", "--run-dir", str(tmp_path / "a")]
     assert rl.main(args) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "policies/env-spec.json has hash 000" in err[0], err
@@ -120,3 +120,23 @@ def test_stale_spec_and_dead_server_stop_with_one_line_and_leave_policies(monkey
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("cascade_train.rl: env server"), err
     assert policies_snapshot() == before
+
+
+def test_same_seed_same_policy_bit_for_bit(tmp_path):
+    """The budget is in env steps and validation comes every N steps, so a seeded run repeats."""
+    runs = []
+    for name in ("a", "b"):
+        s = rl.RLSettings(
+            task="test-reach",
+            steps=2_500,
+            num_envs=8,
+            learning_starts=200,
+            eval_every=1_000,
+            eval_episodes=8,
+            run_dir=tmp_path / name / "rl-test-reach-td3-s0",
+            progress=False,
+        )
+        rl.train(s)
+        runs.append(s.run_dir)
+    a, b = ((r / "export" / "test-reach.onnx").read_bytes() for r in runs)
+    assert a == b

@@ -11,7 +11,7 @@ def test_grid_and_commands():
     grid = sweep.trials(s)
     assert len(grid) == 8
     assert grid[0] == {"seed": "0", "algo": "td3", "actor_lr": "1e-4"}
-    argv = sweep.trial_command("catch", grid[0], sweep.Path("/tmp/x"), ("--minutes", "1"))
+    argv = sweep.trial_command("catch", grid[0], sweep.Path("/tmp/x"), ("--steps", "1000"))
     assert argv[1:4] == ["-m", "cascade_train.rl", "catch"]
     assert argv[-6:] == ["--seed", "0", "--algo", "td3", "--actor-lr", "1e-4"]
 
@@ -28,12 +28,12 @@ def test_two_trial_sweep_on_local_ray(tmp_path, capsys):
             "--out",
             str(tmp_path),
             "--",
-            "--minutes",
-            "0.1",
+            "--steps",
+            "3000",
             "--num-envs",
             "8",
-            "--eval-every-s",
-            "3",
+            "--eval-every",
+            "1000",
         ]
     )
     table = capsys.readouterr().out
