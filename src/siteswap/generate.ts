@@ -21,9 +21,27 @@ export interface GenerateOptions {
   distinctRotations?: boolean;
   /** Keep sequences that repeat a shorter one (33 for period 2). Default: only with distinctRotations. */
   includeRepeats?: boolean;
-  /** Stop after this many patterns (default unlimited). */
+  /** Stop after this many patterns (default unlimited; 0 gives none). */
   limit?: number;
+  /** Work budget: stop after this many search nodes (default unlimited). */
+  maxNodes?: number;
+  /** Time budget: stop once `nowMs()` reaches `atMs` (checked every 4096 nodes). */
+  deadline?: { nowMs: () => number; atMs: number };
 }
+
+/** Why a search stopped before it had visited every pattern, or null when it finished. */
+export type SearchStop = 'limit' | 'nodes' | 'time' | null;
+
+export interface SearchResult {
+  /** Patterns visited. */
+  count: number;
+  /** Search nodes (partial sequences) explored. */
+  nodes: number;
+  stopped: SearchStop;
+}
+
+/** How often the deadline is read, in search nodes. */
+const DEADLINE_CHECK_NODES = 4096;
 
 export interface GeneratedPattern {
   /** Siteswap text, e.g. "531". */
@@ -99,19 +117,49 @@ export function forEachSequence(
   maxThrow: number,
   period: number,
   visit: (values: number[]) => boolean | void,
+  budget: Pick<GenerateOptions, 'maxNodes' | 'deadline'> = {},
 ): number {
+  return searchSequences(balls, maxThrow, period, visit, budget).count;
+}
+
+/** forEachSequence with its budget's outcome: how many were visited, and why it stopped. */
+export function searchSequences(
+  balls: number,
+  maxThrow: number,
+  period: number,
+  visit: (values: number[]) => boolean | void,
+  budget: Pick<GenerateOptions, 'maxNodes' | 'deadline'> = {},
+): SearchResult {
   const target = balls * period;
   const values = new Array<number>(period).fill(0);
   const taken = new Uint8Array(period);
+  const maxNodes = budget.maxNodes ?? Infinity;
+  const deadline = budget.deadline;
   let count = 0;
+  let nodes = 0;
   let stop = false;
+  let stopped: SearchStop = null;
   const place = (i: number, sum: number): void => {
     if (stop) return;
+    nodes++;
+    if (nodes > maxNodes) {
+      stop = true;
+      stopped = 'nodes';
+      return;
+    }
+    if (deadline && nodes % DEADLINE_CHECK_NODES === 0 && deadline.nowMs() >= deadline.atMs) {
+      stop = true;
+      stopped = 'time';
+      return;
+    }
     const left = period - i;
     if (left === 0) {
       if (sum === target) {
         count++;
-        if (visit(values) === false) stop = true;
+        if (visit(values) === false) {
+          stop = true;
+          stopped = 'limit';
+        }
       }
       return;
     }
@@ -128,7 +176,7 @@ export function forEachSequence(
     }
   };
   place(0, 0);
-  return count;
+  return { count, nodes: Math.min(nodes, maxNodes), stopped };
 }
 
 /**
@@ -140,7 +188,21 @@ export function visitPatterns(
   options: GenerateOptions,
   visit: (p: GeneratedPattern) => boolean | void,
 ): number {
+  return searchPatterns(options, visit).count;
+}
+
+/**
+ * visitPatterns with the outcome of its limits: the patterns visited and whether the search ran to
+ * the end or stopped at `limit`, the node budget or the deadline (what it found is then a prefix
+ * of the full listing, in the same order).
+ */
+export function searchPatterns(
+  options: GenerateOptions,
+  visit: (p: GeneratedPattern) => boolean | void,
+): { count: number; nodes: number; stopped: SearchStop } {
   validateOptions(options);
+  if (options.limit !== undefined && options.limit <= 0)
+    return { count: 0, nodes: 0, stopped: 'limit' };
   const { balls, maxThrow, period } = options;
   const filter = options.filter ?? 'all';
   const distinct = options.distinctRotations ?? false;
@@ -152,28 +214,34 @@ export function visitPatterns(
     n++;
     return visit(p) !== false && n < limit;
   };
-  forEachSequence(balls, maxThrow, period, (values) => {
-    if (!includeRepeats && isRepeat(values)) return true;
-    if (distinct) {
-      const ground = isGroundSequence(values, balls);
-      if (filter === 'all' || (filter === 'ground') === ground)
-        return emit({ text: text(values), values: [...values], ground });
+  const search = searchSequences(
+    balls,
+    maxThrow,
+    period,
+    (values) => {
+      if (!includeRepeats && isRepeat(values)) return true;
+      if (distinct) {
+        const ground = isGroundSequence(values, balls);
+        if (filter === 'all' || (filter === 'ground') === ground)
+          return emit({ text: text(values), values: [...values], ground });
+        return true;
+      }
+      if (!isGreatestRotation(values)) return true;
+      let groundRotation: number[] | null = null;
+      for (let r = 0; r < period; r++) {
+        const rv = rotate(values, r);
+        if (isGroundSequence(rv, balls) && (!groundRotation || compareSeq(rv, groundRotation) > 0))
+          groundRotation = rv;
+      }
+      if (groundRotation && filter !== 'excited')
+        return emit({ text: text(groundRotation), values: groundRotation, ground: true });
+      if (!groundRotation && filter !== 'ground')
+        return emit({ text: text(values), values: [...values], ground: false });
       return true;
-    }
-    if (!isGreatestRotation(values)) return true;
-    let groundRotation: number[] | null = null;
-    for (let r = 0; r < period; r++) {
-      const rv = rotate(values, r);
-      if (isGroundSequence(rv, balls) && (!groundRotation || compareSeq(rv, groundRotation) > 0))
-        groundRotation = rv;
-    }
-    if (groundRotation && filter !== 'excited')
-      return emit({ text: text(groundRotation), values: groundRotation, ground: true });
-    if (!groundRotation && filter !== 'ground')
-      return emit({ text: text(values), values: [...values], ground: false });
-    return true;
-  });
-  return n;
+    },
+    options,
+  );
+  return { count: n, nodes: search.nodes, stopped: search.stopped };
 }
 
 /** All patterns for the options, collected (see visitPatterns to stream them instead). */

@@ -48,9 +48,11 @@ export {
   forEachSequence,
   generatePatterns,
   isGroundSequence,
+  searchPatterns,
   visitPatterns,
   sequenceStateBits,
   type GeneratedPattern,
+  type SearchStop,
   type GenerateFilter,
   type GenerateOptions,
 } from './generate';

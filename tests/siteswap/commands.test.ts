@@ -16,6 +16,23 @@ function capture() {
 afterEach(() => vi.restoreAllMocks());
 
 describe('generate command', () => {
+  it('--budget-s stops a search that would run for minutes, saying so on stderr', async () => {
+    const c = capture();
+    const args = ['--balls', '3', '--max', '35', '--period', '30', '--limit', '5'];
+    expect(await generate([...args, '--budget-s', '0.3'])).toBe(0);
+    expect(c.err.join('')).toMatch(
+      /^stopped after 0\.3 s \(\d+ search nodes\), the listing incomplete: 0 patterns found so far; raise --budget-s/,
+    );
+    await expect(generate([...args, '--budget-s', '0'])).rejects.toThrow(UsageError);
+  });
+
+  it('--limit 0 lists nothing', async () => {
+    const c = capture();
+    expect(await generate(['--balls', '3', '--max', '5', '--period', '3', '--limit', '0'])).toBe(0);
+    expect(c.out).toEqual([]);
+    expect(c.err.join('')).toMatch(/^0 patterns with 3 balls/);
+  });
+
   it('--json: one object per pattern', async () => {
     const c = capture();
     const code = await generate(['--balls', '3', '--max', '5', '--period', '3', '--json']);

@@ -1,7 +1,12 @@
 // The generator: counts against (b+1)^p - b^p with rotations distinct, de-duplicated classes,
 // ground/excited filters, and known lists.
 import { describe, expect, it } from 'vitest';
-import { countPatterns, generatePatterns, parseSiteswap } from '../../src/siteswap/index';
+import {
+  countPatterns,
+  generatePatterns,
+  parseSiteswap,
+  searchPatterns,
+} from '../../src/siteswap/index';
 
 const texts = (o: Parameters<typeof generatePatterns>[0]) => generatePatterns(o).map((p) => p.text);
 
@@ -83,5 +88,43 @@ describe('rotations de-duplicated', () => {
   it('rejects out-of-range options with a RangeError', () => {
     expect(() => generatePatterns({ balls: -1, maxThrow: 5, period: 3 })).toThrow(/balls/);
     expect(() => generatePatterns({ balls: 3, maxThrow: 5, period: 0 })).toThrow(/period/);
+  });
+});
+
+describe('limits that limit (issue 15)', () => {
+  const options = { balls: 5, maxThrow: 9, period: 5 };
+
+  it('limit 0 gives no pattern', () => {
+    expect(generatePatterns({ ...options, limit: 0 })).toEqual([]);
+    expect(searchPatterns({ ...options, limit: 0 }, () => true)).toEqual({
+      count: 0,
+      nodes: 0,
+      stopped: 'limit',
+    });
+  });
+
+  it('a node budget returns the first patterns of the listing and says it stopped', () => {
+    const all = generatePatterns(options).map((p) => p.text);
+    const found: string[] = [];
+    const r = searchPatterns({ ...options, maxNodes: 3500 }, (p) => {
+      found.push(p.text);
+    });
+    expect(r.stopped).toBe('nodes');
+    expect(r.nodes).toBe(3500);
+    expect(found.length).toBeGreaterThan(0);
+    expect(found.length).toBeLessThan(all.length);
+    expect(found).toEqual(all.slice(0, found.length));
+    expect(searchPatterns(options, () => true)).toMatchObject({ count: all.length, stopped: null });
+  });
+
+  it('a deadline stops a search that would run for minutes', () => {
+    let clock = 0;
+    const r = searchPatterns(
+      { balls: 3, maxThrow: 35, period: 30, deadline: { nowMs: () => clock++, atMs: 10 } },
+      () => true,
+    );
+    expect(r.stopped).toBe('time');
+    // The clock is read every 4096 nodes; the eleventh read (10 ms) stops it.
+    expect(r.nodes).toBe(11 * 4096);
   });
 });

@@ -1,7 +1,7 @@
 // `cli generate --balls B --max H --period P [--ground|--excited] [--json]`: lists vanilla async
 // siteswaps, one rotation per pattern by default (see src/siteswap/generate.ts for the meaning).
 import { parseArgs, printJsonLine, UsageError } from '../args';
-import { parseSiteswap, visitPatterns } from '../../siteswap/index';
+import { parseSiteswap, searchPatterns } from '../../siteswap/index';
 
 const USAGE = `usage: npm run -s cli -- generate --balls B --max H --period P [--ground|--excited] [--json]
 
@@ -10,9 +10,13 @@ Lists every vanilla async siteswap with B balls, throws up to H, and exactly P t
   --excited              only patterns with no ground-state rotation
   --distinct-rotations   list 441, 414 and 144 separately (each judged as written)
   --include-repeats      keep sequences that repeat a shorter one (33 for period 2)
-  --limit N              stop after N patterns
+  --limit N              stop after N patterns (0: none)
+  --budget-s S           stop searching after S seconds (default 60), saying so on stderr
   --json                 one JSON object per pattern on stdout
 Limits: B and H in 0..35, P in 1..64.`;
+
+/** Seconds a listing may search before it stops and says so. */
+const DEFAULT_BUDGET_S = 60;
 
 function wholeFlag(value: unknown, name: string, lo: number, hi: number): number {
   if (value === undefined) throw new UsageError(`--${name} is required`, USAGE);
@@ -34,6 +38,7 @@ export async function run(argv: string[]): Promise<number> {
       'distinct-rotations': { type: 'boolean' },
       'include-repeats': { type: 'boolean' },
       limit: { type: 'number' },
+      'budget-s': { type: 'number' },
       json: { type: 'boolean' },
       help: { type: 'boolean' },
     },
@@ -50,13 +55,18 @@ export async function run(argv: string[]): Promise<number> {
   const limit =
     flags.limit === undefined
       ? undefined
-      : wholeFlag(flags.limit, 'limit', 1, Number.MAX_SAFE_INTEGER);
+      : wholeFlag(flags.limit, 'limit', 0, Number.MAX_SAFE_INTEGER);
+  const budgetS =
+    flags['budget-s'] === undefined ? DEFAULT_BUDGET_S : (flags['budget-s'] as number);
+  if (!(Number.isFinite(budgetS) && budgetS > 0))
+    throw new UsageError(`--budget-s needs a positive number of seconds, got ${budgetS}`, USAGE);
   if (flags.ground && flags.excited)
     throw new UsageError('--ground and --excited exclude each other', USAGE);
   const filter = flags.ground ? 'ground' : flags.excited ? 'excited' : 'all';
 
   // Streamed: a large listing prints as it is found instead of building up in memory.
-  const count = visitPatterns(
+  const startMs = performance.now();
+  const { count, nodes, stopped } = searchPatterns(
     {
       balls,
       maxThrow,
@@ -65,6 +75,7 @@ export async function run(argv: string[]): Promise<number> {
       distinctRotations: Boolean(flags['distinct-rotations']),
       includeRepeats: flags['include-repeats'] ? true : undefined,
       limit,
+      deadline: { nowMs: () => performance.now(), atMs: startMs + budgetS * 1000 },
     },
     (p) => {
       const parsed = parseSiteswap(p.text);
@@ -81,7 +92,11 @@ export async function run(argv: string[]): Promise<number> {
       else process.stdout.write(`${p.text}${p.ground ? '' : `  (excited, state ${state})`}\n`);
     },
   );
-  if (!flags.json)
+  if (stopped === 'time')
+    process.stderr.write(
+      `stopped after ${budgetS} s (${nodes} search nodes), the listing incomplete: ${count} pattern${count === 1 ? '' : 's'} found so far; raise --budget-s to search longer\n`,
+    );
+  else if (!flags.json)
     process.stderr.write(
       `${count} ${filter === 'all' ? '' : filter + ' '}pattern${count === 1 ? '' : 's'} with ${balls} balls, max throw ${maxThrow}, period ${period}\n`,
     );
