@@ -19,40 +19,98 @@ Hosts N environments speaking the binary protocol of docs/env-server.md on stdin
 
 const MAX_ENVS = 4096;
 
-/** Splits the byte stream on stdin into frames and answers each in order. */
+/**
+ * Splits the byte stream on stdin into frames and answers each in order. Each frame's bytes are
+ * copied once into a buffer of its announced size (reading is linear in the frame size), and
+ * reading stops while stdout is full (a client that stops reading stops the server).
+ */
 function serve(core: EnvServerCore): void {
-  let pending: Buffer = Buffer.alloc(0);
-  const write = (frame: Buffer): void => {
-    process.stdout.write(frame);
+  const header = Buffer.alloc(HEADER_BYTES);
+  let headerFilled = 0;
+  let body: Buffer | null = null;
+  let bodyFilled = 0;
+  let op = 0;
+  /** Bytes read but not yet parsed, while stdout drains. */
+  let backlog: Buffer | null = null;
+  let stopped = false;
+
+  const fail = (message: string): void => {
+    process.stderr.write(`env-server: ${message}\n`);
+    process.stdout.write(encodeFrame(OP_ERROR, Buffer.from(message, 'utf8')));
+    process.exitCode = 2;
+    stopped = true;
+    process.stdin.destroy();
   };
-  process.stdin.on('data', (chunk: Buffer) => {
-    pending = pending.length === 0 ? chunk : Buffer.concat([pending, chunk]);
-    while (pending.length >= HEADER_BYTES) {
-      const bodyLength = pending.readUInt32LE(0);
-      const op = pending.readUInt32LE(4);
-      if (bodyLength > MAX_BODY_BYTES) {
-        // The length field is garbage, so frame boundaries are lost: say so and stop.
-        const message = `framing error: body length ${bodyLength} exceeds ${MAX_BODY_BYTES} bytes (opcode ${op}); closing`;
-        process.stderr.write(`env-server: ${message}\n`);
-        write(encodeFrame(OP_ERROR, Buffer.from(message, 'utf8')));
-        process.exitCode = 2;
-        process.stdin.destroy();
-        return;
+
+  /** Parses `chunk` from `offset`; returns where it stopped if stdout is full, else -1. */
+  const consume = (chunk: Buffer, offset: number): number => {
+    let at = offset;
+    while (at < chunk.length && !stopped) {
+      if (body === null) {
+        const n = Math.min(HEADER_BYTES - headerFilled, chunk.length - at);
+        chunk.copy(header, headerFilled, at, at + n);
+        headerFilled += n;
+        at += n;
+        if (headerFilled < HEADER_BYTES) break;
+        const bodyLength = header.readUInt32LE(0);
+        op = header.readUInt32LE(4);
+        headerFilled = 0;
+        if (bodyLength > MAX_BODY_BYTES) {
+          // The length field is garbage, so frame boundaries are lost: say so and stop.
+          fail(
+            `framing error: body length ${bodyLength} exceeds ${MAX_BODY_BYTES} bytes (opcode ${op}); closing`,
+          );
+          return -1;
+        }
+        body = Buffer.allocUnsafe(bodyLength);
+        bodyFilled = 0;
       }
-      if (pending.length < HEADER_BYTES + bodyLength) break;
-      const body = pending.subarray(HEADER_BYTES, HEADER_BYTES + bodyLength);
-      pending = pending.subarray(HEADER_BYTES + bodyLength);
-      const { reply, close } = core.handle(op, body);
-      write(reply);
+      const n = Math.min(body.length - bodyFilled, chunk.length - at);
+      chunk.copy(body, bodyFilled, at, at + n);
+      bodyFilled += n;
+      at += n;
+      if (bodyFilled < body.length) break;
+      const frame = body;
+      body = null;
+      const { reply, close } = core.handle(op, frame);
+      const room = process.stdout.write(reply);
       if (close) {
+        stopped = true;
         process.stdin.destroy();
+        return -1;
+      }
+      if (!room) return at;
+    }
+    return -1;
+  };
+
+  const onData = (chunk: Buffer): void => {
+    const rest = consume(chunk, 0);
+    if (rest < 0 || rest >= chunk.length) return;
+    backlog = chunk.subarray(rest);
+    process.stdin.pause();
+  };
+  process.stdout.on('drain', () => {
+    // Parse what was read before stdout filled, then read on.
+    while (backlog && !stopped) {
+      const chunk: Buffer = backlog;
+      backlog = null;
+      const rest = consume(chunk, 0);
+      if (rest >= 0 && rest < chunk.length) {
+        backlog = chunk.subarray(rest);
         return;
       }
     }
+    if (!stopped) process.stdin.resume();
   });
+  process.stdin.on('data', onData);
   process.stdin.on('end', () => {
-    if (pending.length > 0)
-      process.stderr.write(`env-server: stdin closed inside a frame (${pending.length} bytes)\n`);
+    if (stopped) return;
+    const inside = body !== null ? HEADER_BYTES + bodyFilled : headerFilled;
+    if (inside > 0)
+      fail(
+        `framing error: stdin closed inside a frame (${inside} of ${body !== null ? HEADER_BYTES + body.length : HEADER_BYTES} bytes, opcode ${body !== null ? op : 'unread'})`,
+      );
   });
 }
 

@@ -129,6 +129,12 @@ export class EnvServerCore {
       );
     const obs = new Float32Array(batch * this.obsSize);
     new Uint8Array(obs.buffer).set(body.subarray(4));
+    // Refused like a non-finite action: labels computed from NaN would be NaN.
+    for (let k = 0; k < obs.length; k++)
+      if (!Number.isFinite(obs[k]))
+        throw new RequestError(
+          `reference: observation ${k % this.obsSize} of row ${Math.floor(k / this.obsSize)} is ${obs[k]}`,
+        );
     const actions = this.referenceActions(obs, batch);
     return encodeFrame(
       OP_REFERENCE,

@@ -14,6 +14,7 @@ import {
   encodeStepRequest,
   FLAG_TERMINATED,
   FLAG_TRUNCATED,
+  OP_ERROR,
   OP_REFERENCE,
   OP_RESET,
   OP_STEP,
@@ -133,6 +134,57 @@ describe('env server', () => {
     await expect(c.reset([1])).rejects.toBeInstanceOf(EnvServerDied);
   });
 
+  it('answers a frame cut short by the end of stdin with an error frame and exit 2', () => {
+    const cut = Buffer.alloc(8 + 10);
+    cut.writeUInt32LE(100, 0);
+    cut.writeUInt32LE(OP_STEP, 4);
+    const r = spawnSync(process.execPath, [ENV_SERVER_LAUNCHER, '--env', 'test-reach'], {
+      input: Buffer.concat([encodeFrame(1), cut]),
+      timeout: 30_000,
+    });
+    expect(r.status).toBe(2);
+    // The spec reply, then the error frame.
+    const specLength = r.stdout.readUInt32LE(0);
+    const error = r.stdout.subarray(8 + specLength);
+    expect(error.readUInt32LE(4)).toBe(OP_ERROR);
+    expect(error.subarray(8).toString('utf8')).toBe(
+      'framing error: stdin closed inside a frame (18 of 108 bytes, opcode 3)',
+    );
+    expect(error.readUInt32LE(0)).toBe(error.length - 8);
+  });
+
+  it('stops reading while its client does not read its replies (back-pressure)', async () => {
+    const { spawn } = await import('node:child_process');
+    const child = spawn(process.execPath, [ENV_SERVER_LAUNCHER, '--env', 'test-reach'], {
+      stdio: ['pipe', 'pipe', 'inherit'],
+    });
+    try {
+      child.stdout.pause();
+      // 60 000 spec requests (480 kB) whose replies (tens of MB) nobody reads yet.
+      const requests = Buffer.concat(Array.from({ length: 60_000 }, () => encodeFrame(1)));
+      child.stdin.write(requests);
+      await new Promise((r) => setTimeout(r, 2000));
+      // The server stopped taking requests: most of them still wait on this side of the pipe.
+      expect(child.stdin.writableLength).toBeGreaterThan(requests.length / 2);
+      // Read on: every request gets its reply.
+      let replies = 0;
+      let pending = Buffer.alloc(0);
+      await new Promise<void>((resolve) => {
+        child.stdout.on('data', (chunk: Buffer) => {
+          pending = Buffer.concat([pending, chunk]);
+          while (pending.length >= 8 && pending.length >= 8 + pending.readUInt32LE(0)) {
+            pending = pending.subarray(8 + pending.readUInt32LE(0));
+            if (++replies === 60_000) resolve();
+          }
+        });
+        child.stdout.resume();
+      });
+      expect(replies).toBe(60_000);
+    } finally {
+      child.kill();
+    }
+  }, 60_000);
+
   it('lets a waiting client see at once that the server died', async () => {
     const c = await start(1);
     await c.reset([1]);
@@ -159,6 +211,11 @@ describe('env server', () => {
     [['--env', 'test-reach', '--config', '{x'], /--config is not valid JSON/],
     [[], /--env is required/],
     [['--env', 'test-reach', '--workers', '2'], /unknown option --workers \(removed: .*one thread/],
+    [
+      ['--env', 'catch', '--config', '{"rewards":{"catch":"x"}}'],
+      /^env-server: cannot create env "catch": invalid catch env config: rewards\.catch must be a finite number, got "x"\n/,
+    ],
+    [['--env', 'throw', '--config', '{"reward":{}}'], /invalid throw env config: .*reward/],
   ])('rejects bad arguments %j with a message and exit 2', (args, message) => {
     const r = spawnSync(process.execPath, [ENV_SERVER_LAUNCHER, ...args], {
       input: Buffer.alloc(0),
@@ -187,6 +244,21 @@ describe('env server', () => {
     expect(Array.from(labels)).toEqual(Array.from(want));
     const r = await c.step(labels);
     expect(r.obs.length).toBe(30);
+  });
+
+  it('refuses a reference request with a non-finite observation, as it refuses such actions', async () => {
+    const c = await EnvServerClient.start({ env: 'catch', numEnvs: 1, seed: 0 });
+    clients.push(c);
+    const { obsSize } = await c.spec();
+    const body = Buffer.alloc(4 + 4 * 2 * obsSize);
+    body.writeUInt32LE(2, 0);
+    body.writeFloatLE(Number.NaN, 4 + 4 * (obsSize + 3));
+    await expect(c.request(encodeFrame(OP_REFERENCE, body))).rejects.toThrow(
+      /^reference: observation 3 of row 1 is NaN$/,
+    );
+    body.writeFloatLE(0, 4 + 4 * (obsSize + 3));
+    const ok = await c.request(encodeFrame(OP_REFERENCE, body));
+    expect(ok.length).toBeGreaterThan(0);
   });
 
   it('says when an env has no reference controller', async () => {
