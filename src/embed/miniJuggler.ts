@@ -7,6 +7,7 @@ import {
   createSession,
   parsePattern,
   referenceController,
+  unsupportedReason,
   type Controller,
 } from '../ui/jugglerFactory';
 import { JugglerRunner } from '../ui/jugglerRunner';
@@ -83,6 +84,14 @@ export class MiniJuggler {
       );
       this.settings.pattern = DEFAULT_SETTINGS.pattern;
       parsed = parsePattern(this.settings.pattern);
+    } else {
+      // Valid notation this body cannot juggle (no balls, multiplex): the default, with one notice.
+      const why = unsupportedReason(parsed.value);
+      if (why) {
+        this.hooks.notice(`${why}; showing ${DEFAULT_SETTINGS.pattern} instead.`);
+        this.settings.pattern = DEFAULT_SETTINGS.pattern;
+        parsed = parsePattern(this.settings.pattern);
+      }
     }
     return parsed.ok ? parsed.value : null;
   }

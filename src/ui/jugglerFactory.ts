@@ -2,6 +2,9 @@
 // policies, and create a JugglerSession. Entry points (app, embed page, custom element) use this
 // so the core's API is wired in one place.
 import { createJugglerSession } from '../control';
+
+/** Why a valid pattern cannot be juggled by this body (no balls, multiplex), or null. */
+export { unsupportedReason } from '../control';
 import type { Policy } from '../control/policy';
 import type { JugglerSession, SessionOptions } from '../control/session';
 import { createReferencePolicies } from '../control/reference';

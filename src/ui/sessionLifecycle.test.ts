@@ -100,4 +100,35 @@ describe('SessionLifecycle', () => {
       loading: false,
     });
   });
+
+  it.each(['0', '[54]'])(
+    'a link to %s (valid, not juggleable) leaves one notice and the default juggling',
+    (text) => {
+      const { settings, seen, juggler } = lifecycle(text);
+      juggler.restart();
+      expect(seen.notices).toHaveLength(1);
+      expect(seen.notices[0]).toMatch(/; juggling 3 instead\.$/);
+      expect(juggler.session?.currentPattern().normalized).toBe('3');
+      expect(settings.pattern).toBe('3');
+      // A second start (the learned policies arriving, Restart) juggles on without a new notice.
+      juggler.restart();
+      expect(seen.notices).toHaveLength(1);
+      expect(seen.started).toHaveLength(2);
+    },
+  );
+
+  it('falls back to the last good pattern, and Enter with no juggler starts the field’s', () => {
+    const { settings, seen, juggler } = lifecycle('531');
+    juggler.restart();
+    juggler['pattern'] = parsed('[33]');
+    juggler.restart();
+    expect(seen.notices[0]).toMatch(/multiplex.*; juggling 531 instead\.$/);
+    expect(juggler.session?.currentPattern().normalized).toBe('531');
+    const idle = lifecycle('0');
+    idle.juggler.switchTo(parsed('51'));
+    expect(idle.juggler.session?.currentPattern().normalized).toBe('51');
+    expect(idle.settings.pattern).toBe('51');
+    expect(idle.seen.notices).toEqual([]);
+    expect(settings.pattern).toBe('531');
+  });
 });

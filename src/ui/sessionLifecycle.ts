@@ -4,10 +4,15 @@
 // No DOM: the page hears of each change through the hooks.
 import type { JugglerSession, SessionOptions } from '../control/session';
 import type { Pattern } from '../siteswap/types';
-import { createSession, referenceController, type Controller } from './jugglerFactory';
+import {
+  createSession,
+  parsePattern,
+  referenceController,
+  type Controller,
+} from './jugglerFactory';
 import type { ControllerState } from './learnedPolicies';
 import type { LoadResult } from './policyLoader';
-import type { AppSettings } from './urlState';
+import { DEFAULT_SETTINGS, type AppSettings } from './urlState';
 
 export interface LifecycleHooks {
   notice(message: string): void;
@@ -23,6 +28,8 @@ export class SessionLifecycle {
   private learned: Controller | null = null;
   private learnedProblem: string | null = null;
   private policiesLoading = true;
+  /** The last pattern a session started on or followed: what a failed start falls back to. */
+  private lastGood: Pattern | null = null;
 
   constructor(
     /** The page's settings, shared; `settings.pattern` follows the pattern juggled. */
@@ -58,21 +65,51 @@ export class SessionLifecycle {
     };
   }
 
-  /** Starts the settings' pattern from scratch with the current timing and controller. */
+  /**
+   * Starts the settings' pattern from scratch with the current timing and controller. When it
+   * cannot start (a pattern this body cannot juggle), one notice, and the last good pattern (or
+   * the default) juggles instead: the page never stays without a juggler.
+   */
   restart(): void {
     const created = createSession(this.pattern, this.options(), this.activeController());
-    if (!created.ok) {
+    if (created.ok) {
+      this.began(created.session, this.pattern);
+      return;
+    }
+    const fallback = this.fallbackPattern();
+    if (!fallback || fallback.normalized === this.pattern.normalized) {
       this.hooks.notice(created.message);
       return;
     }
-    this.current = created.session;
-    this.hooks.started(created.session, this.pattern);
+    this.hooks.notice(`${created.message}; juggling ${fallback.input} instead.`);
+    this.pattern = fallback;
+    this.settings.pattern = fallback.input;
+    const again = createSession(fallback, this.options(), this.activeController());
+    if (!again.ok) {
+      this.hooks.notice(again.message);
+      return;
+    }
+    this.began(again.session, fallback);
   }
 
-  /** Switches the running juggler to `pattern` with transition throws (restarts when none runs). */
+  private began(session: JugglerSession, pattern: Pattern): void {
+    this.current = session;
+    this.lastGood = pattern;
+    this.hooks.started(session, pattern);
+  }
+
+  private fallbackPattern(): Pattern | null {
+    if (this.lastGood) return this.lastGood;
+    const d = parsePattern(DEFAULT_SETTINGS.pattern);
+    return d.ok ? d.value : null;
+  }
+
+  /** Switches the running juggler to `pattern` with transition throws (starts it when none runs). */
   switchTo(pattern: Pattern): void {
     const session = this.current;
     if (!session) {
+      this.pattern = pattern;
+      this.settings.pattern = pattern.input;
       this.restart();
       return;
     }
@@ -102,6 +139,7 @@ export class SessionLifecycle {
     const now = this.current.currentPattern();
     if (now.normalized === this.pattern.normalized) return;
     this.pattern = now;
+    this.lastGood = now;
     this.settings.pattern = now.input;
     this.hooks.followed(now);
   }

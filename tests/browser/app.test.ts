@@ -67,6 +67,32 @@ describe('the app', () => {
     await page.close();
   });
 
+  it.each(['0', '%5B54%5D'])(
+    '/?pattern=%s (valid, not juggleable) recovers: one notice, the default juggles, Enter works',
+    async (query) => {
+      const page = await open(`?pattern=${query}`);
+      await waitFrames(page, 5);
+      const a = await debugSnapshot(page);
+      await waitFrames(page, 20);
+      const c = await debugSnapshot(page);
+      expect(a!.ballCount).toBe(3);
+      expect(c!.timeS).toBeGreaterThan(a!.timeS);
+      const notices = await page.locator('#notices .notice').allTextContents();
+      expect(notices.filter((n) => /juggling 3 instead/.test(n))).toHaveLength(1);
+      await page.locator('#pattern').fill('531');
+      await page.locator('#pattern').press('Enter');
+      await page.waitForFunction(
+        () =>
+          (
+            globalThis as unknown as { cascadeDebug: { settings(): { pattern: string } } }
+          ).cascadeDebug.settings().pattern === '531',
+        null,
+        { timeout: 20_000 },
+      );
+      await page.close();
+    },
+  );
+
   it('an invalid pattern shows the library message, underlined at its span', async () => {
     const page = await open('?pattern=3');
     const input = page.getByLabel('Siteswap');

@@ -131,6 +131,22 @@ describe('embedding', () => {
     await page.close();
   });
 
+  it('embed.html?pattern=%5B54%5D (multiplex) juggles the default with one notice', async () => {
+    const page = await b.context.newPage();
+    await page.goto(`${b.baseUrl}embed.html?pattern=%5B54%5D&view=2d`);
+    await page.waitForFunction(() => 'cascadeDebug' in globalThis);
+    await waitFrames(page, 5);
+    const a = await debugSnapshot(page);
+    await waitFrames(page, 20);
+    const c = await debugSnapshot(page);
+    expect(a!.ballCount).toBe(3);
+    expect(c!.timeS).toBeGreaterThan(a!.timeS);
+    await expect(page.locator('#embed-pattern').textContent()).resolves.toBe('3');
+    const notices = await page.locator('#notices').textContent();
+    expect(notices?.match(/showing 3 instead/g)).toHaveLength(1);
+    await page.close();
+  });
+
   it('the iframe snippet from the app works in a plain page', async () => {
     const app = await b.context.newPage();
     await app.goto(`${b.baseUrl}?pattern=441`);
