@@ -50,6 +50,15 @@ describe('cli juggle', () => {
     expect(r.stderr).not.toMatch(/\n\s+at /);
   });
 
+  it('refuses a juggle shorter than one control step instead of calling it sustained', () => {
+    const r = juggle(['531', '--seconds', '1e-300', '--controller', 'reference', '--json']);
+    expect(r.code).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr).toMatch(
+      /--seconds must be between 0\.01 \(one control step\) and 36000, got 1e-300/,
+    );
+  });
+
   it('says clearly when there are no learned policies, exit 1', () => {
     const r = juggle(['3', '--policies', 'no/such/dir', '--json']);
     expect(r.code).toBe(1);

@@ -14,6 +14,9 @@ import {
   type JuggleRequest,
 } from '../../control/verdictRun';
 
+/** The shortest juggle: one control step, s. */
+const MIN_SECONDS = 0.01;
+
 const USAGE = `usage: npm run -s cli -- juggle PATTERN... [options]
 
 Juggles the pattern(s) with the physics body, headless and faster than real time, and judges it.
@@ -105,15 +108,23 @@ export async function run(argv: string[]): Promise<number> {
   if (controller !== 'learned' && controller !== 'reference')
     throw new UsageError(`--controller must be learned or reference, got "${controller}"`, USAGE);
   const each = Number(flags.each);
-  if (!(each > 0)) throw new UsageError(`--each must be a positive number of seconds`, USAGE);
+  // Less than one 10 ms control step would juggle nothing and call it sustained.
+  if (!(each >= MIN_SECONDS))
+    throw new UsageError(
+      `--each must be at least ${MIN_SECONDS} s (one control step), got ${each}`,
+      USAGE,
+    );
   const seconds =
     flags.seconds === undefined
       ? positional.length > 1
         ? each * positional.length
         : 30
       : Number(flags.seconds);
-  if (!(seconds > 0) || seconds > 36_000)
-    throw new UsageError(`--seconds must be between 0 and 36000, got ${seconds}`, USAGE);
+  if (!(seconds >= MIN_SECONDS) || seconds > 36_000)
+    throw new UsageError(
+      `--seconds must be between ${MIN_SECONDS} (one control step) and 36000, got ${seconds}`,
+      USAGE,
+    );
   const json = Boolean(flags.json);
 
   // Notation first: an invalid pattern is reported with where, before any policy is loaded.
