@@ -118,7 +118,7 @@ RECIPES: dict[str, RLSettings] = {
     "catch": RLSettings(task="catch"),
     "throw": RLSettings(
         task="throw",
-        steps=900_000,
+        steps=600_000,
         noise="per-env",
         noise_start=0.005,
         noise_end=0.1,
@@ -146,9 +146,15 @@ def env_config(s: RLSettings) -> dict[str, Any]:
     return config
 
 
+# Settings that say where a run wrote and how it showed progress, not what it learned.
+BOOKKEEPING = ("run_dir", "progress", "install")
+
+
 def reproduce_args(s: RLSettings) -> list[str]:
-    """The command-line arguments that give `s` from its task's recipe (only the differences)."""
-    return to_argv(s, RECIPES[s.task], positional=("task",))
+    """The command-line arguments that give `s` from its task's recipe (only the differences; not
+    where the run wrote, whether it showed progress or installed: those do not change the policy)."""
+    base = RECIPES[s.task]
+    return to_argv(replace(s, **{k: getattr(base, k) for k in BOOKKEEPING}), base, positional=("task",))
 
 
 def reproduce_command(s: RLSettings) -> str:

@@ -50,12 +50,14 @@ def test_reproduce_line_parses_back_to_the_same_settings():
         net_arch=(64, 64),
         rewards={"height": 5.0},
         task_config='{"maxWindMps2": 3}',
-        progress=False,
         minutes=7.5,
     )
     args = rl.reproduce_args(s)
     assert args[0] == "catch" and "--rewards" in args
     assert rl.parse(args) == s
+    # Where a run writes and how it shows progress are not part of what it learns.
+    elsewhere = rl.replace(s, run_dir=rl.Path("/tmp/elsewhere"), progress=False, install=True)
+    assert rl.reproduce_args(elsewhere) == args
     command = rl.reproduce_command(s)
     assert shlex.split(command)[:6] == [
         "bash",
