@@ -109,8 +109,10 @@ class RLSettings:
 RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
-    # throw: −ln(1 + e/0.02) at release, e the relative velocity error; −9·‖Δp‖² for the position.
-    "throw": {"effort": 0.0, "velocity": 0.0, "logVelocity": 1.0, "position": 9.0},
+    # throw: −ln(1 + e/0.02) at release, e the relative velocity error; −100·‖Δp‖² for the position
+    # (the thesis's 9 left releases 8 cm off the throw point: a 1 released that low never rises to
+    # the catch height in the juggler).
+    "throw": {"effort": 0.0, "velocity": 0.0, "logVelocity": 1.0, "position": 100.0},
     "test-reach": {},
 }
 

@@ -9,6 +9,7 @@ table on stdout. Needs the optional extra: `pip install -e 'training[sweep]'`.
 
 Everything after `--` is passed to every trial's rl command (e.g. `-- --steps 200000 --net-arch 128 128`);
 `--grid NAME=V1,V2` adds a grid axis over an RL setting (e.g. `--grid actor_lr=1e-4,3e-4`).
+`python -m cascade_train.sweep gather DIR` rebuilds the table from the runs' own summaries.
 """
 
 from __future__ import annotations
@@ -87,14 +88,34 @@ def trial_result(config: dict) -> dict:
     if code != 0 or not summary_path.exists():
         tail = (run_dir / "trial.log").read_text().strip().splitlines()[-1:] or ["no output"]
         return {"exit_code": code, "error": tail[0]}
-    summary = json.loads(summary_path.read_text())
+    return summary_result(json.loads(summary_path.read_text()))
+
+
+def summary_result(summary: dict) -> dict:
+    """A finished run's row: the validation figures of the actor it exported (the actor itself or
+    the average of its weights), its budget and updates."""
     validation = summary.get("validation") or {}
+    prefix = "average_" if validation.get("exported") == "average" else ""
+    figures = {k.removeprefix(prefix): v for k, v in validation.items() if k.startswith(prefix)}
     return {
         "exit_code": 0,
-        **{k: v for k, v in validation.items() if isinstance(v, (int, float))},
+        **{k: v for k, v in figures.items() if k in RESULT_KEYS and isinstance(v, (int, float))},
+        "env_steps": validation.get("env_steps"),
+        "exported": validation.get("exported", "actor"),
         "training_seconds": summary.get("trainingSeconds"),
         "rl_updates": summary.get("rlUpdates"),
     }
+
+
+def gather(out: Path) -> list[dict]:
+    """The table of every finished run in a sweep folder, from the runs' own summary.json files
+    (for a sweep that was stopped before Ray wrote its table)."""
+    rows = []
+    for summary in sorted(out.glob("rl-*/summary.json")):
+        name = summary.parent.name.split("-", 2)[2]
+        rows.append({"trial": name, **summary_result(json.loads(summary.read_text()))})
+    write_table(rows, out / "results.csv")
+    return rows
 
 
 def run(s: SweepSettings) -> list[dict]:
@@ -151,6 +172,7 @@ def run(s: SweepSettings) -> list[dict]:
 
 RESULT_KEYS = (
     "exit_code",
+    "exported",
     "error",
     "success",
     "catch_height_error_m",
@@ -183,6 +205,9 @@ def markdown(rows: list[dict]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["gather"] and len(argv) == 2:
+        print(markdown(gather(Path(argv[1]))))
+        return 0
     rl_args: list[str] = []
     if "--" in argv:
         i = argv.index("--")
