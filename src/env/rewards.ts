@@ -34,17 +34,27 @@ export interface ThrowRewardWeights {
    * for wild throws. Thesis: 0 (off).
    */
   logVelocity: number;
+  /**
+   * Weight of −ln(1 + d / POSITION_ERROR_SCALE_M) at release, d = ‖p̄ − p‖ (m): the release point
+   * on the same bounded, steep-near-zero scale as logVelocity (the quadratic position term is
+   * either negligible near the point or, weighted up, swamps the velocity term far from it).
+   * Thesis: 0 (off).
+   */
+  logPosition: number;
 }
 
 /** e at which the log-velocity term has fallen to −ln 2 (2 % relative error). */
 export const RELATIVE_ERROR_SCALE = 0.02;
+
+/** Release position error (m) at which the log-position term has fallen to −ln 2. */
+export const POSITION_ERROR_SCALE_M = 0.02;
 
 export function defaultCatchRewardWeights(): CatchRewardWeights {
   return { effort: 0.12, catch: 1.0, intercept: 0, height: 0 };
 }
 
 export function defaultThrowRewardWeights(): ThrowRewardWeights {
-  return { effort: 0.29, position: 9.0, velocity: 1.4, logVelocity: 0 };
+  return { effort: 0.29, position: 9.0, velocity: 1.4, logVelocity: 0, logPosition: 0 };
 }
 
 /** Σ_j |ω_t − ω_{t−1}| over the arm's joints (rad/s): the thesis's jerk penalty before weighting. */
@@ -57,6 +67,11 @@ export function effortCost(previousSpeeds: ArrayLike<number>, speeds: ArrayLike<
 /** −ln(1 + e / RELATIVE_ERROR_SCALE) for a relative release-velocity error e (before weighting). */
 export function logVelocityTerm(relativeError: number): number {
   return -Math.log1p(relativeError / RELATIVE_ERROR_SCALE);
+}
+
+/** −ln(1 + d / POSITION_ERROR_SCALE_M) for a release position error d in metres (before weighting). */
+export function logPositionTerm(errorM: number): number {
+  return -Math.log1p(errorM / POSITION_ERROR_SCALE_M);
 }
 
 /**

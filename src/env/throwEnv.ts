@@ -30,8 +30,10 @@
  * throw-v1: first version (this file).
  * throw-v2: 15 % of the throws of value >= 3 start with only 0.10-0.20 s left, as a throw right
  *   after catching a 1 does in the juggler (src/env/tasks.ts shortDwellFraction).
- *   Later, same episodes and default reward: new weight `logVelocity` (−w·ln(1 + e/0.02) at
- *   release, default 0); unknown config keys and non-numeric weights are refused.
+ *   Later, same episodes and default reward: new weights `logVelocity` (−w·ln(1 + e/0.02), e the
+ *   relative release-velocity error) and `logPosition` (−w·ln(1 + d/0.02 m), d the release
+ *   position error), both at release and 0 by default; unknown config keys and non-numeric
+ *   weights are refused.
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -44,6 +46,7 @@ import { configKeyProblems } from './configCheck';
 import {
   defaultThrowRewardWeights,
   effortCost,
+  logPositionTerm,
   logVelocityTerm,
   rewardWeightProblems,
   type ThrowRewardWeights,
@@ -197,6 +200,8 @@ export class ThrowEnv implements Env {
       reward += -this.weights.position * posErr2 - this.weights.velocity * velErr2;
       if (this.weights.logVelocity !== 0)
         reward += this.weights.logVelocity * logVelocityTerm(relativeError);
+      if (this.weights.logPosition !== 0)
+        reward += this.weights.logPosition * logPositionTerm(Math.sqrt(posErr2));
       info.positionErrorM = Math.sqrt(posErr2);
       info.velocityErrorMps = Math.sqrt(velErr2);
       info.relativeVelocityError = relativeError;

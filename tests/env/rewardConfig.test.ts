@@ -2,7 +2,12 @@
 // truncated catch episode (catch-v2), and env configs that name unknown keys or non-numbers.
 import { describe, expect, it } from 'vitest';
 import { CatchEnv, ThrowEnv, createEnv } from '../../src/env';
-import { logVelocityTerm, RELATIVE_ERROR_SCALE } from '../../src/env/rewards';
+import {
+  logPositionTerm,
+  logVelocityTerm,
+  POSITION_ERROR_SCALE_M,
+  RELATIVE_ERROR_SCALE,
+} from '../../src/env/rewards';
 import { ReferencePolicy } from '../../src/control/reference';
 
 /** Runs one episode with the reference controller; returns the summed reward and the last info. */
@@ -65,5 +70,12 @@ describe('reward config', () => {
     const r = episode(new ThrowEnv({ rewards: only }), 9);
     const e = Number(r.info.relativeVelocityError);
     expect(r.total).toBeCloseTo(2 * logVelocityTerm(e), 5);
+  });
+
+  it('logPosition pays −w·ln(1 + d/0.02 m) at release', () => {
+    expect(logPositionTerm(POSITION_ERROR_SCALE_M)).toBeCloseTo(-Math.log(2), 12);
+    const only = { effort: 0, position: 0, velocity: 0, logPosition: 3 };
+    const r = episode(new ThrowEnv({ rewards: only }), 9);
+    expect(r.total).toBeCloseTo(3 * logPositionTerm(Number(r.info.positionErrorM)), 5);
   });
 });

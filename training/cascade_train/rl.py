@@ -109,10 +109,10 @@ class RLSettings:
 RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
-    # throw: −ln(1 + e/0.02) at release, e the relative velocity error; −100·‖Δp‖² for the position
-    # (the thesis's 9 left releases 8 cm off the throw point: a 1 released that low never rises to
-    # the catch height in the juggler).
-    "throw": {"effort": 0.0, "velocity": 0.0, "logVelocity": 1.0, "position": 100.0},
+    # throw: at release −ln(1 + e/0.02), e the relative velocity error, and −ln(1 + d/0.02 m), d the
+    # distance from the throw point (the thesis's −9·d² left releases 8 cm off, and a 1 released that
+    # low never rose to the catch height in the juggler; −100·d² swamped the velocity term instead).
+    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 1.0},
     "test-reach": {},
 }
 
