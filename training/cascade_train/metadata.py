@@ -44,3 +44,15 @@ def install_policy(export_dir: Path, role: str, policies_dir: Path = POLICIES_DI
         shutil.copyfile(Path(export_dir) / f, policies_dir / f)
         out.append(policies_dir / f)
     return out
+
+
+def restamp(path: Path, env_spec_hash: str, env_version: str, note: str) -> dict:
+    """Moves a policy to a new env spec hash without retraining, for a spec change that leaves
+    what the policy sees, does and is evaluated on unchanged (say why in `note`); the old hash
+    and the note go into `envSpecHistory`. Re-run the evaluation afterwards."""
+    meta = read_metadata(path)
+    history = meta.get("envSpecHistory") or [
+        {"envSpecHash": meta.get("envSpecHash"), "envVersion": meta.get("envVersion"), "note": "trained on this spec"}
+    ]
+    history.append({"envSpecHash": env_spec_hash, "envVersion": env_version, "note": note})
+    return update_metadata(path, envSpecHash=env_spec_hash, envVersion=env_version, envSpecHistory=history)

@@ -88,8 +88,13 @@ def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
         if not c.get(key):
             continue
         label = run.name.removeprefix(f"rl-{task}-")
-        ax_steps.plot([x / 1000 for x in c["env_steps"]], c[key], marker=".", label=label)
-        ax_wall.plot([x / 60 for x in c["wall_seconds"]], c[key], marker=".", label=label)
+        steps, minutes = [x / 1000 for x in c["env_steps"]], [x / 60 for x in c["wall_seconds"]]
+        (line,) = ax_steps.plot(steps, c[key], marker=".", label=f"{label} actor")
+        ax_wall.plot(minutes, c[key], marker=".", color=line.get_color(), label=f"{label} actor")
+        if c.get(f"average_{key}"):
+            # The exponential moving average of the actor's weights, validated beside it.
+            for ax, x in ((ax_steps, steps), (ax_wall, minutes)):
+                ax.plot(x, c[f"average_{key}"], ls="--", color=line.get_color(), label=f"{label} average")
     ax_steps.set(title=f"{task}: {title}", xlabel="env steps (thousands)", ylabel=key)
     ax_wall.set(title=f"{task}: same, against wall clock", xlabel="minutes (2-core machine)", ylabel=key)
     for ax in (ax_steps, ax_wall):

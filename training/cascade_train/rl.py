@@ -111,8 +111,9 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
     # throw: at release −ln(1 + e/0.02), e the relative velocity error, and −ln(1 + d/0.02 m), d the
     # distance from the throw point (the thesis's −9·d² left releases 8 cm off, and a 1 released that
-    # low never rose to the catch height in the juggler; −100·d² swamped the velocity term instead).
-    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 1.0},
+    # low never rose to the catch height in the juggler; −100·d² swamped the velocity term instead,
+    # and so did −ln(1 + d/0.02 m) at weight 1: 0.14 after 320k steps, with the release within 1 cm).
+    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 0.3},
     "test-reach": {},
 }
 

@@ -101,6 +101,7 @@ def summary_result(summary: dict) -> dict:
         "exit_code": 0,
         **{k: v for k, v in figures.items() if k in RESULT_KEYS and isinstance(v, (int, float))},
         "env_steps": validation.get("env_steps"),
+        "wall_seconds": validation.get("wall_seconds"),
         "exported": validation.get("exported", "actor"),
         "training_seconds": summary.get("trainingSeconds"),
         "rl_updates": summary.get("rlUpdates"),
