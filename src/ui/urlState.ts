@@ -234,3 +234,11 @@ export function serializeSettings(settings: AppSettings): string {
   if (settings.trails !== d.trails) pairs.push(['trails', settings.trails ? 'on' : 'off']);
   return `?${pairs.map(([k, v]) => `${k}=${encodeValue(v)}`).join('&')}`;
 }
+
+/**
+ * The shortest link to a pattern: `?pattern=...` alone, every other setting at its default (the
+ * pattern library's links). `parseSettings` of the result gives back the same pattern.
+ */
+export function patternQuery(pattern: string): string {
+  return `?pattern=${encodeValue(pattern)}`;
+}
