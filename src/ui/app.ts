@@ -1,7 +1,8 @@
 // The full page: it puts together the pattern field, the controls (controls.ts), the juggler's
 // lifecycle (sessionLifecycle.ts), the feasibility panel (feasibilityPanel.ts), the learned
-// policies (learnedPolicies.ts), the address bar (addressBar.ts) and the debug hooks
-// (debugHooks.ts) around one JugglerRunner. All text goes in by textContent.
+// policies (learnedPolicies.ts), the pattern library (libraryPanel.ts), the address bar
+// (addressBar.ts) and the debug hooks (debugHooks.ts) around one JugglerRunner. All text goes in
+// by textContent.
 import type { Pattern } from '../siteswap/types';
 import { updateLinks } from './addressBar';
 import { bindControls, syncPlayButton } from './controls';
@@ -11,6 +12,7 @@ import { FeasibilityPanel } from './feasibilityPanel';
 import { parsePattern } from './jugglerFactory';
 import { JugglerRunner, type RunnerFrame } from './jugglerRunner';
 import { loadWithProgress, showControllerBadge } from './learnedPolicies';
+import { bindLibraryPanel } from './libraryPanel';
 import { PatternField } from './patternField';
 import { SessionLifecycle } from './sessionLifecycle';
 import { DEFAULT_SETTINGS, parseSettings, type AppSettings } from './urlState';
@@ -50,6 +52,7 @@ export class CascadeApp {
       setWind: (v) => this.juggler.session?.setWind(v),
       settingsChanged: () => updateLinks(this.settings),
     });
+    bindLibraryPanel();
     this.field.value = this.settings.pattern;
     this.juggler = new SessionLifecycle(this.settings, this.validate() ?? this.linkFallback(), {
       notice: showNotice,
