@@ -68,44 +68,48 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
     return out
 
 
+# Per task: (curve.csv column, title, target line, log scale) of each panel row.
 RL_METRICS = {
-    "catch": ("success", "validation success"),
-    "throw": ("relative_velocity_error", "validation mean relative release-velocity error"),
+    "catch": [("success", "validation success", 0.99, False)],
+    "throw": [
+        ("relative_velocity_error", "validation mean relative release-velocity error", 0.03, True),
+        ("position_error_m", "validation mean release position error (m)", None, True),
+    ],
 }
 
 
 def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
-    """The deterministic actor's validation metric of every `rl-<task>-*` run (curve.csv),
-    against env steps and against wall seconds: DDPG beside TD3, one line per seed."""
+    """The deterministic actor's validation metrics of every `rl-<task>-*` run (curve.csv), against
+    env steps and against wall clock: solid the actor, dashed the average of its weights."""
     if out is None:
         official = task not in TEST_ENVS and runs_dir.resolve() == RUNS_DIR.resolve()
         out = (DOCS_DIR if official else runs_dir) / f"learning-curve-rl-{task}.png"
-    key, title = RL_METRICS.get(task, ("success", "validation success"))
+    metrics = RL_METRICS.get(task, [("success", "validation success", None, False)])
     runs = sorted(p for p in runs_dir.glob(f"rl-{task}-*") if (p / "curve.csv").exists())
-    fig, (ax_steps, ax_wall) = plt.subplots(1, 2, figsize=(11, 4))
-    for run in runs:
-        c = read_charts(run / "curve.csv")
-        if not c.get(key):
-            continue
-        label = run.name.removeprefix(f"rl-{task}-")
-        steps, minutes = [x / 1000 for x in c["env_steps"]], [x / 60 for x in c["wall_seconds"]]
-        (line,) = ax_steps.plot(steps, c[key], marker=".", label=f"{label} actor")
-        ax_wall.plot(minutes, c[key], marker=".", color=line.get_color(), label=f"{label} actor")
-        if c.get(f"average_{key}"):
-            # The exponential moving average of the actor's weights, validated beside it.
-            for ax, x in ((ax_steps, steps), (ax_wall, minutes)):
-                ax.plot(x, c[f"average_{key}"], ls="--", color=line.get_color(), label=f"{label} average")
-    ax_steps.set(title=f"{task}: {title}", xlabel="env steps (thousands)", ylabel=key)
-    ax_wall.set(title=f"{task}: same, against wall clock", xlabel="minutes (2-core machine)", ylabel=key)
-    for ax in (ax_steps, ax_wall):
-        ax.grid(alpha=0.3)
-        if task == "throw":
-            ax.set_yscale("log")
-            ax.axhline(0.03, color="k", lw=0.8, ls="--")
-        else:
-            ax.axhline(0.99, color="k", lw=0.8, ls="--")
-        if runs:
-            ax.legend(fontsize=7)
+    fig, axes = plt.subplots(len(metrics), 2, figsize=(12, 4 * len(metrics)), squeeze=False)
+    for row, (key, title, target, log) in enumerate(metrics):
+        ax_steps, ax_wall = axes[row]
+        for run in runs:
+            c = read_charts(run / "curve.csv")
+            if not c.get(key):
+                continue
+            label = run.name.removeprefix(f"rl-{task}-")
+            steps, minutes = [x / 1000 for x in c["env_steps"]], [x / 60 for x in c["wall_seconds"]]
+            (line,) = ax_steps.plot(steps, c[key], marker=".", ms=3, label=f"{label} actor")
+            ax_wall.plot(minutes, c[key], marker=".", ms=3, color=line.get_color(), label=f"{label} actor")
+            if c.get(f"average_{key}"):
+                for ax, x in ((ax_steps, steps), (ax_wall, minutes)):
+                    ax.plot(x, c[f"average_{key}"], ls="--", color=line.get_color(), label=f"{label} average")
+        ax_steps.set(title=f"{task}: {title}", xlabel="env steps (thousands)", ylabel=key)
+        ax_wall.set(title="the same against wall clock", xlabel="minutes (2-core machine)", ylabel=key)
+        for ax in (ax_steps, ax_wall):
+            ax.grid(alpha=0.3)
+            if log:
+                ax.set_yscale("log")
+            if target is not None:
+                ax.axhline(target, color="k", lw=0.8, ls="--")
+            if runs:
+                ax.legend(fontsize=6)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=100)

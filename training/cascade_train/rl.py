@@ -110,15 +110,18 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
     # throw: at release −ln(1 + e/0.02), e the relative velocity error, and −ln(1 + d/0.02 m), d the
-    # distance from the throw point (the thesis's −9·d² left releases 8 cm off, and a 1 released that
-    # low never rose to the catch height in the juggler; −100·d² swamped the velocity term instead,
-    # and so did −ln(1 + d/0.02 m) at weight 1: 0.14 after 320k steps, with the release within 1 cm).
-    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 0.3},
+    # distance from the throw point. Measured (docs/RESULTS.md, "Reinforcement learning"): the
+    # thesis's −9·d² learns the velocity fastest (0.012 on fresh episodes) but releases 8 cm off,
+    # and a 1 released that low never rises to the catch height in the juggler; −100·d² and
+    # logPosition 1 pin the release within 1-3 cm but slow the velocity (0.14-0.19 at 320k steps);
+    # logPosition 0.3 never learns the position (10-14 cm). Not yet a throw the juggler can use.
+    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 1.0},
     "test-reach": {},
 }
 
 RECIPES: dict[str, RLSettings] = {
-    "catch": RLSettings(task="catch"),
+    # The catch learns the wind of the app's range (±3 m/s², more often than the env's default).
+    "catch": RLSettings(task="catch", task_config='{"maxWindMps2": 3, "windProbability": 0.6}'),
     "throw": RLSettings(
         task="throw",
         steps=600_000,
