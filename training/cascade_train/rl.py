@@ -114,8 +114,9 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # thesis's −9·d² learns the velocity fastest (0.012 on fresh episodes) but releases 8 cm off,
     # and a 1 released that low never rises to the catch height in the juggler; −100·d² and
     # logPosition 1 pin the release within 1-3 cm but slow the velocity (0.14-0.19 at 320k steps);
-    # logPosition 0.3 never learns the position (10-14 cm). Not yet a throw the juggler can use.
-    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 1.0, "logPosition": 1.0},
+    # logPosition 0.3 never learns the position (10-14 cm). logVelocity 3 with logPosition 1: 0.043
+    # and 4.9 cm after 600k steps, 13 of 15 target patterns in the juggler. Not yet good enough.
+    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 3.0, "logPosition": 1.0},
     "test-reach": {},
 }
 
