@@ -47,20 +47,7 @@ def hold_actions(obs: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarr
 
 
 def score(server: EnvServer, task: str, seeds: list[int], act) -> dict:
-    obs, _ = server.reset(seeds)
-    n = len(seeds)
-    returns = np.zeros(n)
-    done = np.zeros(n, dtype=bool)
-    ends: list[dict] = [{} for _ in range(n)]
-    for _ in range(2000):
-        r = server.step(act(obs))
-        returns += np.where(done, 0.0, r.rewards)
-        for i in np.flatnonzero((r.terminated | r.truncated) & ~done):
-            ends[i] = r.final_info.get(int(i), {})
-            done[i] = True
-        if done.all():
-            break
-        obs = r.obs
+    returns, ends = server.run_episodes(seeds, act)
     m = validation_metrics(task, ends)
     m.pop("score", None)
     return {"return": round(float(np.mean(returns)), 3), **{k: round(v, 4) for k, v in m.items()}}

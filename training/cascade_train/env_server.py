@@ -201,6 +201,24 @@ class EnvServer:
             final_info={int(k): v for k, v in raw.items()},
         )
 
+    def run_episodes(self, seeds: list[int], act, max_steps: int = 2000) -> tuple[np.ndarray, list[dict]]:
+        """One episode in each env, reset with `seeds`, acting with `act(obs) -> actions`: each
+        episode's return and final info (empty for one still running after `max_steps`)."""
+        obs, _ = self.reset(seeds)
+        returns = np.zeros(self.num_envs)
+        done = np.zeros(self.num_envs, dtype=bool)
+        ends: list[dict] = [{} for _ in range(self.num_envs)]
+        for _ in range(max_steps):
+            r = self.step(act(obs))
+            returns += np.where(done, 0.0, r.rewards)
+            for i in np.flatnonzero((r.terminated | r.truncated) & ~done):
+                ends[i] = r.final_info.get(int(i), {})
+                done[i] = True
+            if done.all():
+                break
+            obs = r.obs
+        return returns, ends
+
     def reference(self, obs: np.ndarray) -> np.ndarray:
         """The scripted reference controller's actions for a batch of observations."""
         o = np.ascontiguousarray(obs, dtype="<f4").reshape(-1, self.obs_size)

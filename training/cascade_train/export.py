@@ -9,7 +9,7 @@ import json
 import os
 import platform
 import warnings
-from dataclasses import fields, replace
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -187,8 +187,8 @@ def train_command(args: dict) -> str:
 
     t = train_args_from_saved(args)
     base = TrainArgs(task=t.task)
-    t = replace(t, **{k: getattr(base, k) for k in BOOKKEEPING_FIELDS})
-    return command_line("training/.venv/bin/python -m cascade_train train", to_argv(t, base, positional=("task",)))
+    argv = to_argv(t, base, positional=("task",), ignore=BOOKKEEPING_FIELDS)
+    return command_line("training/.venv/bin/python -m cascade_train train", argv)
 
 
 def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict | None = None) -> str:

@@ -16,6 +16,15 @@ from .paths import DOCS_DIR, RUNS_DIR  # noqa: E402
 from .spec import TEST_ENVS  # noqa: E402
 
 
+def save_figure(fig, out: Path) -> Path:
+    """Lays out, writes (creating the folder) and closes a figure; returns its path."""
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
 def read_charts(path: Path) -> dict[str, list[float]]:
     cols: dict[str, list[float]] = {}
     with path.open() as f:
@@ -61,11 +70,7 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
         ax.grid(alpha=0.3)
         if runs:
             ax.legend(fontsize=7)
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)
 
 
 # Per task: (curve.csv column, title, target line, log scale) of each panel row.
@@ -110,8 +115,4 @@ def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
                 ax.axhline(target, color="k", lw=0.8, ls="--")
             if runs:
                 ax.legend(fontsize=6)
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)

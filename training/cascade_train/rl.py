@@ -161,7 +161,7 @@ def reproduce_args(s: RLSettings) -> list[str]:
     """The command-line arguments that give `s` from its task's recipe (only the differences; not
     where the run wrote, whether it showed progress or installed: those do not change the policy)."""
     base = RECIPES[s.task]
-    return to_argv(replace(s, **{k: getattr(base, k) for k in BOOKKEEPING}), base, positional=("task",))
+    return to_argv(s, base, positional=("task",), ignore=BOOKKEEPING)
 
 
 def reproduce_command(s: RLSettings) -> str:
@@ -244,24 +244,17 @@ class Validator:
     def __init__(self, s: RLSettings, config: dict):
         from .env_server import EnvServer
 
-        self.task, self.episodes = s.task, s.eval_episodes
+        self.task = s.task
         self.server = EnvServer(s.task, s.eval_episodes, seed=0, config=config, refuse_reference=True)
         self.seeds = [s.eval_seed * 1000 + i for i in range(s.eval_episodes)]
 
     def run(self, actor) -> dict[str, float]:
-        obs, _ = self.server.reset(self.seeds)
-        ends: list[dict | None] = [None] * self.episodes
-        for _ in range(2000):
+        def act(obs):
             with th.no_grad():
-                a = actor(th.as_tensor(obs)).numpy()
-            r = self.server.step(a)
-            for i in np.flatnonzero(r.terminated | r.truncated):
-                if ends[i] is None:
-                    ends[i] = r.final_info.get(int(i), {})
-            if all(e is not None for e in ends):
-                break
-            obs = r.obs
-        return validation_metrics(self.task, [e or {} for e in ends])
+                return actor(th.as_tensor(obs)).numpy()
+
+        _, ends = self.server.run_episodes(self.seeds, act)
+        return validation_metrics(self.task, ends)
 
     def close(self) -> None:
         self.server.close()

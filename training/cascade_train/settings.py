@@ -39,13 +39,14 @@ def _value_args(value: Any) -> list[str]:
     return [str(value)]
 
 
-def to_argv(obj: Any, base: Any, positional: tuple[str, ...] = ()) -> list[str]:
+def to_argv(obj: Any, base: Any, positional: tuple[str, ...] = (), ignore: tuple[str, ...] = ()) -> list[str]:
     """The arguments that make `obj` from `base` (an instance of the same class holding the
-    defaults): the positional fields' values, then a flag for every other field that differs."""
+    defaults): the positional fields' values, then a flag for every other field that differs,
+    except the `ignore`d ones (bookkeeping such as where a run writes, which changes no result)."""
     names = flag_names(type(obj))
     out = [str(getattr(obj, p)) for p in positional]
     for f in fields(obj):
-        if f.name in positional:
+        if f.name in positional or f.name in ignore:
             continue
         value = getattr(obj, f.name)
         if value == getattr(base, f.name):

@@ -13,17 +13,13 @@ from cascade_train import rl
 from cascade_train.env_server import EnvServer, EnvServerError
 
 
+def tiny_run(run_dir, **settings) -> rl.RLSettings:
+    """The test-reach recipe with 8 envs, quiet, writing to `run_dir`, and the given settings."""
+    return rl.replace(rl.RECIPES["test-reach"], num_envs=8, run_dir=run_dir, progress=False, **settings)
+
+
 def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
-    s = rl.RLSettings(
-        task="test-reach",
-        steps=6_000,
-        num_envs=8,
-        learning_starts=200,
-        eval_every=1_500,
-        eval_episodes=16,
-        run_dir=tmp_path / "rl-test-reach-td3-s0",
-        progress=False,
-    )
+    s = tiny_run(tmp_path / "rl-test-reach-td3-s0", steps=6_000, eval_every=1_500, eval_episodes=16)
     summary = rl.train(s)
     with (s.run_dir / "curve.csv").open() as f:
         curve = list(csv.DictReader(f))
@@ -128,16 +124,7 @@ def test_same_seed_same_policy_bit_for_bit(tmp_path):
     """The budget is in env steps and validation comes every N steps, so a seeded run repeats."""
     runs = []
     for name in ("a", "b"):
-        s = rl.RLSettings(
-            task="test-reach",
-            steps=2_500,
-            num_envs=8,
-            learning_starts=200,
-            eval_every=1_000,
-            eval_episodes=8,
-            run_dir=tmp_path / name / "rl-test-reach-td3-s0",
-            progress=False,
-        )
+        s = tiny_run(tmp_path / name / "rl-test-reach-td3-s0", steps=2_500, eval_every=1_000, eval_episodes=8)
         rl.train(s)
         runs.append(s.run_dir)
     a, b = ((r / "export" / "test-reach.onnx").read_bytes() for r in runs)
