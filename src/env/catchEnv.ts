@@ -46,17 +46,11 @@ import { applyAction, ACTION_SIZE } from './actions';
 import { medialSign } from './frames';
 import { descendingCrossing } from './intercept';
 import { buildCatchObservation, CATCH_OBS_SIZE } from './observations';
-import {
-  defaultCatchRewardWeights,
-  effortCost,
-  rewardWeightProblems,
-  type CatchRewardWeights,
-} from './rewards';
-import { configKeyProblems } from './configCheck';
+import { defaultCatchRewardWeights, effortCost, type CatchRewardWeights } from './rewards';
+import { envConfigProblems } from './configCheck';
 import {
   resolveTaskDistribution,
   sampleCatchTask,
-  taskKeyProblems,
   validateTaskDistribution,
   type CatchTask,
   type TaskDistribution,
@@ -64,9 +58,6 @@ import {
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
 export const CATCH_ENV_VERSION = 'catch-v2';
-
-/** The keys a catch env config may have. */
-const CATCH_CONFIG_KEYS = ['def', 'task', 'rewards', 'maxSteps', 'seed'];
 
 /** A ball this far below the shoulder (m) is out of the arm's reach (palm reach is 0.66 m). */
 const OUT_OF_REACH_BELOW_M = -0.75;
@@ -104,11 +95,7 @@ export class CatchEnv implements Env {
 
   constructor(config: CatchEnvConfig = {}) {
     this.def = config.def ?? defaultJugglerDef();
-    const problems = [
-      ...configKeyProblems(config, CATCH_CONFIG_KEYS),
-      ...taskKeyProblems(config.task),
-      ...rewardWeightProblems(config.rewards, defaultCatchRewardWeights(), 'rewards'),
-    ];
+    const problems = envConfigProblems(config, defaultCatchRewardWeights());
     if (
       config.maxSteps !== undefined &&
       !(Number.isInteger(config.maxSteps) && config.maxSteps > 0)

@@ -42,19 +42,17 @@ import { createWorld, type JugglerWorld } from '../sim/world';
 import { applyAction, ACTION_SIZE } from './actions';
 import { medialSign } from './frames';
 import { buildThrowObservation, THROW_OBS_SIZE } from './observations';
-import { configKeyProblems } from './configCheck';
+import { envConfigProblems } from './configCheck';
 import {
   defaultThrowRewardWeights,
   effortCost,
   logPositionTerm,
   logVelocityTerm,
-  rewardWeightProblems,
   type ThrowRewardWeights,
 } from './rewards';
 import {
   resolveTaskDistribution,
   sampleThrowTask,
-  taskKeyProblems,
   validateTaskDistribution,
   type TaskDistribution,
   type ThrowTask,
@@ -62,9 +60,6 @@ import {
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
 export const THROW_ENV_VERSION = 'throw-v2';
-
-/** The keys a throw env config may have (maxSteps is accepted and unused: one config serves both). */
-const THROW_CONFIG_KEYS = ['def', 'task', 'rewards', 'maxSteps', 'seed'];
 
 export interface ThrowEnvConfig {
   def?: JugglerDef;
@@ -93,11 +88,7 @@ export class ThrowEnv implements Env {
 
   constructor(config: ThrowEnvConfig = {}) {
     this.def = config.def ?? defaultJugglerDef();
-    const problems = [
-      ...configKeyProblems(config, THROW_CONFIG_KEYS),
-      ...taskKeyProblems(config.task),
-      ...rewardWeightProblems(config.rewards, defaultThrowRewardWeights(), 'rewards'),
-    ];
+    const problems = envConfigProblems(config, defaultThrowRewardWeights());
     this.task = resolveTaskDistribution(config.task);
     if (problems.length === 0) problems.push(...validateTaskDistribution(this.task));
     if (problems.length > 0) throw new Error(`invalid throw env config: ${problems.join('; ')}`);
