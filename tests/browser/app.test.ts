@@ -7,6 +7,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSiteswap } from '../../src/siteswap';
 import {
   debugSnapshot,
+  openApp,
   openBrowser,
   RESULTS_DIR,
   waitFrames,
@@ -25,13 +26,7 @@ afterAll(async () => {
   await b?.close();
 });
 
-async function open(query: string): Promise<Page> {
-  const page = await b.context.newPage();
-  await page.goto(`${b.baseUrl}${query}`);
-  await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
-  await waitPoliciesSettled(page);
-  return page;
-}
+const open = (query: string): Promise<Page> => openApp(b, query);
 
 async function canvasPixels(page: Page, selector: string, name: string) {
   const png = await page.locator(selector).screenshot();

@@ -130,6 +130,15 @@ export async function debugSnapshot(page: Page): Promise<DebugSnapshot | null> {
  * Wait until the page has finished loading (or failing to load) the learned policies: from then on
  * no policy arrival restarts the juggler, so simulated time only moves forward.
  */
+/** A new page on the app at `query`, once its debug hooks exist and its policies have settled. */
+export async function openApp(b: BrowserSession, query: string): Promise<Page> {
+  const page = await b.context.newPage();
+  await page.goto(`${b.baseUrl}${query}`);
+  await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
+  await waitPoliciesSettled(page);
+  return page;
+}
+
 export async function waitPoliciesSettled(page: Page, timeoutMs = 60_000): Promise<void> {
   await page.waitForSelector('#controller-badge[data-loading="false"]', {
     state: 'attached',

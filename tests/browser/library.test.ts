@@ -4,13 +4,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PATTERN_LIBRARY } from '../../src/ui/patternLibrary';
-import {
-  debugSnapshot,
-  openBrowser,
-  waitFrames,
-  waitPoliciesSettled,
-  type BrowserSession,
-} from './harness';
+import { debugSnapshot, openApp, openBrowser, waitFrames, type BrowserSession } from './harness';
 
 let b: BrowserSession;
 
@@ -22,13 +16,7 @@ afterAll(async () => {
   await b?.close();
 });
 
-async function open(query: string): Promise<Page> {
-  const page = await b.context.newPage();
-  await page.goto(`${b.baseUrl}${query}`);
-  await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
-  await waitPoliciesSettled(page);
-  return page;
-}
+const open = (query: string): Promise<Page> => openApp(b, query);
 
 const pattern = (page: Page) => new URL(page.url()).searchParams.get('pattern');
 
