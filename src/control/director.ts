@@ -161,6 +161,7 @@ export class Director implements JugglerSession {
   private firstDropAt: number | null = null;
   private firstDrop: DropDiagnosis | null = null;
   private readonly throwError = emptyError();
+  private readonly throwAimedError = emptyError();
   private readonly catchError = emptyError();
   private fault: string | null = null;
   private readonly catchObs: Float32Array;
@@ -313,8 +314,17 @@ export class Director implements JugglerSession {
   }
 
   private wantedVelocity(e: PlannedThrow, flightTimeS: number): [number, number] {
+    return this.aimedVelocity(e, this.world.throwPointM(e.hand), flightTimeS);
+  }
+
+  /** The release velocity that lands throw `e` on its aim point `flightTimeS` after `fromM`. */
+  private aimedVelocity(
+    e: PlannedThrow,
+    fromM: readonly [number, number],
+    flightTimeS: number,
+  ): [number, number] {
     return throwVelocityMps(
-      this.world.throwPointM(e.hand),
+      fromM,
       this.aimPointM(e),
       flightTimeS,
       this.world.gravityMps2,
@@ -359,6 +369,13 @@ export class Director implements JugglerSession {
     this.throwError.sum += err;
     this.throwError.n++;
     this.throwError.max = Math.max(this.throwError.max, err);
+    const aim = this.aimedVelocity(e, r.positionM, flightTimeS);
+    const aimedErr =
+      Math.hypot(r.velocityMps[0] - aim[0], r.velocityMps[1] - aim[1]) /
+      Math.max(1e-6, Math.hypot(wanted[0], wanted[1]));
+    this.throwAimedError.sum += aimedErr;
+    this.throwAimedError.n++;
+    this.throwAimedError.max = Math.max(this.throwAimedError.max, aimedErr);
     this.emit({
       timeS: now,
       kind: 'throw',
@@ -620,6 +637,7 @@ export class Director implements JugglerSession {
       drops: this.drops,
       firstDropAt: this.firstDropAt,
       throwVelocityError: { mean: mean(this.throwError), max: this.throwError.max },
+      throwAimedError: { mean: mean(this.throwAimedError), max: this.throwAimedError.max },
       catchHeightError: { mean: mean(this.catchError), max: this.catchError.max },
     };
   }

@@ -26,6 +26,12 @@ export interface SessionStats {
   firstDropAt: number | null;
   /** Relative throw-velocity error |v - v̄| / |v̄| at release, over all throws so far. */
   throwVelocityError: { mean: number; max: number };
+  /**
+   * The same against v_aim, the velocity that lands on the catch point at the catch time from
+   * where the ball was actually released (what the ball needs; a release off the throw point
+   * aimed from there has none of the first error's position part).
+   */
+  throwAimedError: { mean: number; max: number };
   /** |catch point height − palm height| at each catch, m, over all catches so far. */
   catchHeightError: { mean: number; max: number };
 }

@@ -46,6 +46,7 @@ export interface JuggleReport {
   catches: number;
   throws: number;
   throwVelocityError: { mean: number; max: number };
+  throwAimedError: { mean: number; max: number };
   catchHeightError: { mean: number; max: number };
   wallSeconds: number;
   realtimeFactor: number;
@@ -70,6 +71,7 @@ function emptyReport(req: ReportHead, verdict: Verdict, reasons: string[]): Jugg
     catches: 0,
     throws: 0,
     throwVelocityError: { mean: 0, max: 0 },
+    throwAimedError: { mean: 0, max: 0 },
     catchHeightError: { mean: 0, max: 0 },
     wallSeconds: 0,
     realtimeFactor: 0,
@@ -194,6 +196,7 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     catches: stats.catches,
     throws: stats.throws,
     throwVelocityError: stats.throwVelocityError,
+    throwAimedError: stats.throwAimedError,
     catchHeightError: stats.catchHeightError,
     wallSeconds,
     realtimeFactor: wallSeconds > 0 ? stats.simSeconds / wallSeconds : 0,

@@ -41,6 +41,14 @@ export interface ThrowRewardWeights {
    * Thesis: 0 (off).
    */
   logPosition: number;
+  /**
+   * Weight of −ln(1 + a / RELATIVE_ERROR_SCALE) at release, a the AIMED relative error
+   * ‖v_aim − v‖ / ‖v̄‖ with v_aim = v̄ + (p̄ − p) / T the velocity that still lands the ball on the
+   * catch point at the catch time from where it was actually released (T the air time). The
+   * release point is then free: a ball released 5 cm off and aimed from there lands as well as one
+   * released on p̄. `a · ‖v̄‖ · T` is the landing miss at the catch time. Thesis: 0 (off).
+   */
+  logAimedVelocity: number;
 }
 
 /** e at which the log-velocity term has fallen to −ln 2 (2 % relative error). */
@@ -54,7 +62,14 @@ export function defaultCatchRewardWeights(): CatchRewardWeights {
 }
 
 export function defaultThrowRewardWeights(): ThrowRewardWeights {
-  return { effort: 0.29, position: 9.0, velocity: 1.4, logVelocity: 0, logPosition: 0 };
+  return {
+    effort: 0.29,
+    position: 9.0,
+    velocity: 1.4,
+    logVelocity: 0,
+    logPosition: 0,
+    logAimedVelocity: 0,
+  };
 }
 
 /** Σ_j |ω_t − ω_{t−1}| over the arm's joints (rad/s): the thesis's jerk penalty before weighting. */

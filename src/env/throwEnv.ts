@@ -19,7 +19,8 @@
  *
  * ## Reward (thesis eq. 3.5-3.8, Table 1 weights; src/env/rewards.ts)
  * every step: −w3·Σ_j|ω_t − ω_{t−1}|; at release: −w4·‖p̄ − p‖² − w5·‖v̄ − v‖², p̄ the def's
- * release point, p and v the ball's position and velocity at release (arm frame).
+ * release point, p and v the ball's position and velocity at release (arm frame). Optional
+ * bounded terms (0 by default): logVelocity, logPosition, logAimedVelocity (src/env/rewards.ts).
  *
  * ## Termination vs truncation
  * terminated: the ball is released (time left reaches 0), or the physics faulted (then the
@@ -34,6 +35,10 @@
  *   relative release-velocity error) and `logPosition` (−w·ln(1 + d/0.02 m), d the release
  *   position error), both at release and 0 by default; unknown config keys and non-numeric
  *   weights are refused.
+ *   Later still, same episodes and default reward: the AIMED error `aimedVelocityError`, the
+ *   relative error against v̄ + (p̄ − p)/T, the velocity that lands the ball on the catch point at
+ *   the catch time from the actual release point p (T the air time; the juggler's landing miss is
+ *   this error × ‖v̄‖ × T), and its weight `logAimedVelocity` (0 by default).
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -188,14 +193,21 @@ export class ThrowEnv implements Env {
       const velErr2 = dvx * dvx + dvy * dvy;
       const speedWanted = Math.hypot(this.wanted[0], this.wanted[1]);
       const relativeError = Math.sqrt(velErr2) / Math.max(1e-9, speedWanted);
+      // Aimed from the actual release point: v_aim = v̄ + (p̄ − p)/T lands on the catch point.
+      const airS = Math.max(def.controlDtS, this.current!.rhythm.airTimeS);
+      const aimedError =
+        Math.hypot(dvx - dpx / airS, dvy - dpy / airS) / Math.max(1e-9, speedWanted);
       reward += -this.weights.position * posErr2 - this.weights.velocity * velErr2;
       if (this.weights.logVelocity !== 0)
         reward += this.weights.logVelocity * logVelocityTerm(relativeError);
       if (this.weights.logPosition !== 0)
         reward += this.weights.logPosition * logPositionTerm(Math.sqrt(posErr2));
+      if (this.weights.logAimedVelocity !== 0)
+        reward += this.weights.logAimedVelocity * logVelocityTerm(aimedError);
       info.positionErrorM = Math.sqrt(posErr2);
       info.velocityErrorMps = Math.sqrt(velErr2);
       info.relativeVelocityError = relativeError;
+      info.aimedVelocityError = aimedError;
       info.releaseVx = vx;
       info.releaseVy = vy;
     }

@@ -60,6 +60,7 @@ describe('director over perfect hands', () => {
     expect(s.throws).toBeGreaterThan(20 * 2 * 0.8 * (p.value.schedule.sync ? 1 : 0.5));
     expect(s.catches).toBeGreaterThan(s.throws - p.value.balls - 1);
     expect(s.throwVelocityError.max).toBeCloseTo(0, 9);
+    expect(s.throwAimedError.max).toBeCloseTo(0, 9);
     expect(world.balls.filter((b) => b.state === 'dropped')).toHaveLength(0);
   });
 

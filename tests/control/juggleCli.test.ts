@@ -20,6 +20,7 @@ const CONTRACT_KEYS = [
   'catches',
   'throws',
   'throwVelocityError',
+  'throwAimedError',
   'catchHeightError',
   'wallSeconds',
   'realtimeFactor',

@@ -16,6 +16,7 @@ import {
 } from '../../src/env';
 import { createWorld, defaultJugglerDef, readyPose } from '../../src/sim';
 import { ReferencePolicy } from '../../src/control/reference';
+import { armPointInWorld } from '../../src/env/tasks';
 
 const def = defaultJugglerDef();
 
@@ -162,6 +163,44 @@ describe('ThrowEnv', () => {
         expect(env.world.getHeldBall(0)).toBe(-1);
       }
     }
+  });
+
+  it('the aimed error is the landing miss at the catch time over ‖v̄‖·T, and is what logAimedVelocity pays', () => {
+    const env = new ThrowEnv({
+      seed: 21,
+      rewards: { effort: 0, position: 0, velocity: 0, logAimedVelocity: 2 },
+    });
+    const reference = new ReferencePolicy('throw');
+    const misses: number[] = [];
+    for (let e = 0; e < 30; e++) {
+      let obs = env.reset().obs;
+      const task = env.episode!;
+      for (;;) {
+        // Reference actions shifted by a per-episode bias: the release point and velocity move.
+        const a = Array.from(reference.actSync(obs, 1)).map(
+          (x, k) => x + (k === 0 ? 0.05 * ((e % 5) - 2) : 0),
+        );
+        const r = env.step(Float32Array.from(a));
+        obs = r.obs;
+        if (!r.terminated) continue;
+        const b = new Float64Array(4);
+        env.world.getBallState(env.ballId, b);
+        const T = task.rhythm.airTimeS;
+        const dest = armPointInWorld(def, task.toArm, def.catchPoint);
+        const missM = Math.hypot(
+          b[0] + b[2] * T - dest.x,
+          b[1] + b[3] * T - 0.5 * def.gravityMps2 * T * T - dest.y,
+        );
+        const aimed = Number(r.info.aimedVelocityError);
+        const speed = Math.hypot(task.wantedVx, task.wantedVy);
+        expect(aimed * speed * T).toBeCloseTo(missM, 6);
+        expect(r.reward).toBeCloseTo(-2 * Math.log1p(aimed / 0.02), 6);
+        misses.push(missM);
+        break;
+      }
+    }
+    // The biased episodes really miss (the check above is not 0 ≈ 0).
+    expect(Math.max(...misses)).toBeGreaterThan(0.03);
   });
 });
 

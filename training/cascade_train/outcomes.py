@@ -24,11 +24,14 @@ def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
     """Success (catch) or release errors (throw) of validation episodes' final infos."""
     if task == "throw":
         e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
+        a = np.array([float(i.get("aimedVelocityError", np.inf)) for i in ends])
         p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
         return {
             "relative_velocity_error": float(np.mean(e)),
+            "aimed_velocity_error": float(np.mean(a)),
             "position_error_m": float(np.mean(p)),
-            "score": -float(np.mean(e)),
+            # The juggler needs the ball on the catch point: aimed from where it was released.
+            "score": -float(np.mean(a)),
         }
     if task == "catch":
         caught = np.array([bool(i.get("caught", False)) for i in ends])

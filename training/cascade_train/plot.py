@@ -77,6 +77,7 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
 RL_METRICS = {
     "catch": [("success", "validation success", 0.99, False)],
     "throw": [
+        ("aimed_velocity_error", "validation mean aimed release-velocity error", 0.03, True),
         ("relative_velocity_error", "validation mean relative release-velocity error", 0.03, True),
         ("position_error_m", "validation mean release position error (m)", None, True),
     ],

@@ -109,14 +109,14 @@ class RLSettings:
 RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
-    # throw: at release −ln(1 + e/0.02), e the relative velocity error, and −ln(1 + d/0.02 m), d the
-    # distance from the throw point. Measured (docs/RESULTS.md, "Reinforcement learning"): the
-    # thesis's −9·d² learns the velocity fastest (0.012 on fresh episodes) but releases 8 cm off,
-    # and a 1 released that low never rises to the catch height in the juggler; −100·d² and
-    # logPosition 1 pin the release within 1-3 cm but slow the velocity (0.14-0.19 at 320k steps);
-    # logPosition 0.3 never learns the position (10-14 cm). logVelocity 3 with logPosition 1: 0.043
-    # and 4.9 cm after 600k steps, 13 of 15 target patterns in the juggler. Not yet good enough.
-    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logVelocity": 3.0, "logPosition": 1.0},
+    # throw: at release −3·ln(1 + a/0.02), a the AIMED relative velocity error (against the velocity
+    # that lands on the catch point from where the ball was actually released), and
+    # −ln(1 + d/0.02 m), d the distance from the throw point (the catch that follows starts from
+    # it). Measured before the aimed error (docs/RESULTS.md, "Reinforcement learning"): with the
+    # error against v̄ from the throw point, the thesis's −9·d² releases 8 cm off and a 1 released
+    # that low never rises to the catch height; logPosition 1 with logVelocity 3 gave 0.043 and
+    # 4.9 cm after 600k steps (13 of 15 target patterns): velocity and position pulled apart.
+    "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logAimedVelocity": 3.0, "logPosition": 1.0},
     "test-reach": {},
 }
 
@@ -125,7 +125,7 @@ RECIPES: dict[str, RLSettings] = {
     "catch": RLSettings(task="catch", task_config='{"maxWindMps2": 3, "windProbability": 0.6}'),
     "throw": RLSettings(
         task="throw",
-        steps=600_000,
+        steps=1_000_000,
         noise="per-env",
         noise_start=0.005,
         noise_end=0.1,

@@ -177,6 +177,7 @@ RESULT_KEYS = (
     "error",
     "success",
     "catch_height_error_m",
+    "aimed_velocity_error",
     "relative_velocity_error",
     "position_error_m",
     "env_steps",

@@ -107,8 +107,9 @@ function summariseCatch(outcomes: EpisodeOutcome[]): Record<string, unknown> {
   };
 }
 
-function summariseThrow(outcomes: EpisodeOutcome[]): Record<string, unknown> {
-  const errs = outcomes.map((o) => Number(o.end.relativeVelocityError ?? NaN));
+/** Mean and max of one end-of-episode error, overall and per throw value. */
+function errorByValue(outcomes: EpisodeOutcome[], key: string): Record<string, unknown> {
+  const errs = outcomes.map((o) => Number(o.end[key] ?? NaN));
   const byValue: Record<string, { mean: number; max: number; episodes: number }> = {};
   const groups = new Map<number, number[]>();
   outcomes.forEach((o, i) => {
@@ -118,8 +119,14 @@ function summariseThrow(outcomes: EpisodeOutcome[]): Record<string, unknown> {
   });
   for (const v of [...groups.keys()].sort((a, b) => a - b))
     byValue[String(v)] = { ...meanMax(groups.get(v)!), episodes: groups.get(v)!.length };
+  return { ...meanMax(errs), byValue };
+}
+
+function summariseThrow(outcomes: EpisodeOutcome[]): Record<string, unknown> {
   return {
-    relativeVelocityError: { ...meanMax(errs), byValue },
+    relativeVelocityError: errorByValue(outcomes, 'relativeVelocityError'),
+    // Against the velocity that lands on the catch point from the actual release point.
+    aimedVelocityError: errorByValue(outcomes, 'aimedVelocityError'),
     positionErrorM: meanMax(outcomes.map((o) => Number(o.end.positionErrorM ?? NaN))),
     faults: outcomes.filter((o) => typeof o.end.fault === 'string').length,
   };

@@ -47,7 +47,7 @@ function humanReport(r: JuggleReport): string {
   ];
   if (r.simSeconds > 0)
     lines.push(
-      `  ${r.simSeconds.toFixed(1)} s simulated in ${r.wallSeconds.toFixed(2)} s (${r.realtimeFactor.toFixed(0)}x real time); throw velocity error mean ${(100 * r.throwVelocityError.mean).toFixed(1)} % max ${(100 * r.throwVelocityError.max).toFixed(1)} %; catch height error mean ${(100 * r.catchHeightError.mean).toFixed(1)} cm max ${(100 * r.catchHeightError.max).toFixed(1)} cm`,
+      `  ${r.simSeconds.toFixed(1)} s simulated in ${r.wallSeconds.toFixed(2)} s (${r.realtimeFactor.toFixed(0)}x real time); throw velocity error mean ${(100 * r.throwVelocityError.mean).toFixed(1)} % max ${(100 * r.throwVelocityError.max).toFixed(1)} % (aimed from the release point: mean ${(100 * r.throwAimedError.mean).toFixed(1)} %); catch height error mean ${(100 * r.catchHeightError.mean).toFixed(1)} cm max ${(100 * r.catchHeightError.max).toFixed(1)} cm`,
     );
   return lines.join('\n');
 }
