@@ -1,7 +1,8 @@
 // `cli juggle` from a separate process: the JSON contract, exit codes, and clear messages for an
-// invalid pattern and for missing learned policies (no stack traces). Kept to three spawns.
+// invalid pattern and for missing learned policies (no stack traces). Kept to a few spawns.
 import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
+import { parseGridList } from '../../src/cli/commands/tempoGrid';
 
 function juggle(args: string[]) {
   const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', 'juggle', ...args], {
@@ -67,5 +68,27 @@ describe('cli juggle', () => {
     expect(j.verdict).toBe('no-policy');
     expect(j.reasons[0]).toMatch(/no learned catch policy: no\/such\/dir\/catch\.onnx is missing/);
     expect(r.stderr).toBe('');
+  });
+
+  it('runs a tempo grid: one line per cell, reach from the release speeds, a summary', () => {
+    const r = juggle(
+      ['3', 'b', '--grid-periods', '0.5', '--grid-dwells', '0.7', '--seconds', '2'].concat([
+        '--controller',
+        'reference',
+        '--json',
+      ]),
+    );
+    const lines = r.stdout
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
+    expect(lines).toHaveLength(3);
+    expect(lines[0]).toMatchObject({ patterns: ['3'], withinReach: true, verdict: 'sustained' });
+    // An 11 needs 11.8 m/s at a 0.5 s hand period: beyond the body's reach, so not counted.
+    expect(lines[1]).toMatchObject({ patterns: ['b'], withinReach: false, handPeriodS: 0.5 });
+    expect(lines[2].grid).toMatchObject({ cells: 2, withinReach: 1, sustainedWithinReach: 1 });
+    expect(r.code).toBe(0);
+    expect(parseGridList('0.35, 0.5,0.8')).toEqual([0.35, 0.5, 0.8]);
+    expect(parseGridList('0.35,x')).toBeNull();
   });
 });

@@ -7,6 +7,7 @@ import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/in
 import { checkSessionOptions } from '../../control/index';
 import { loadReferencePolicies } from '../../control/policyLoader';
 import { loadPolicyFolder } from '../policyFolder';
+import { parseGridList, runTempoGrid } from './tempoGrid';
 import {
   judgeJuggle,
   notationVerdict,
@@ -37,6 +38,11 @@ tossed in or put away when the count changes).
   --sweep-every N    only every N-th pattern of the sweep, in generator order (a sample)
   --sweep-offset K   with --sweep-every N: start at the K-th pattern (0 <= K < N), so N
                      processes with offsets 0..N-1 cover the whole sweep between them
+  --grid-periods LIST, --grid-dwells LIST
+                     every PATTERN at every hand period x dwell ratio of the lists (comma-
+                     separated), each alone for --seconds; one JSON line per cell (with
+                     withinReach: every release speed within the body's reach), then a summary
+                     {"grid":...}: how many cells within reach were sustained
   --json             one JSON object per line on stdout, nothing else there
 Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy, 2 bad arguments.`;
 
@@ -73,6 +79,8 @@ export async function run(argv: string[]): Promise<number> {
       'sweep-max-period': { type: 'number' },
       'sweep-every': { type: 'number', default: 1 },
       'sweep-offset': { type: 'number', default: 0 },
+      'grid-periods': { type: 'string' },
+      'grid-dwells': { type: 'string' },
       help: { type: 'boolean', default: false },
     },
     USAGE,
@@ -104,6 +112,22 @@ export async function run(argv: string[]): Promise<number> {
           if (k++ % every === offset) positional.push(g.text);
   }
   if (positional.length === 0) throw new UsageError('give at least one pattern', USAGE);
+  const grid = flags['grid-periods'] !== undefined || flags['grid-dwells'] !== undefined;
+  const periods = parseGridList(String(flags['grid-periods'] ?? flags.period));
+  const dwells = parseGridList(String(flags['grid-dwells'] ?? flags.dwell));
+  if (grid && (sweep || !periods || !dwells))
+    throw new UsageError(
+      sweep
+        ? 'give a sweep or a tempo grid, not both'
+        : '--grid-periods and --grid-dwells take comma-separated numbers, e.g. 0.35,0.5,0.8',
+      USAGE,
+    );
+  for (const [handPeriodS, dwellRatio] of grid
+    ? periods!.flatMap((p) => dwells!.map((d) => [p, d]))
+    : []) {
+    const bad = checkSessionOptions({ handPeriodS, dwellRatio, windMps2: 0 });
+    if (bad) throw new UsageError(`tempo grid: ${bad}`, USAGE);
+  }
   const controller = String(flags.controller);
   if (controller !== 'learned' && controller !== 'reference')
     throw new UsageError(`--controller must be learned or reference, got "${controller}"`, USAGE);
@@ -181,6 +205,7 @@ export async function run(argv: string[]): Promise<number> {
     nowMs: () => performance.now(),
   };
   if (sweep) return runSweep(positional, seconds, request, json);
+  if (grid) return runTempoGrid(positional, periods!, dwells!, seconds, request, json);
   const report = await judgeJuggle({ ...request, patterns: positional, totalS: seconds });
   if (json) printJsonLine(report);
   else process.stderr.write(humanReport(report) + '\n');

@@ -1,0 +1,87 @@
+// `juggle PATTERN... --grid-periods LIST --grid-dwells LIST`: every pattern at every hand period
+// and dwell ratio of the grid, alone for --seconds, and how many of the cells the body can reach
+// (every throw's release speed within BODY_REACH_MPS) were sustained. The tempo coverage check of
+// the learned policies (docs/RESULTS.md, "Tempo coverage").
+import { printJsonLine } from '../args';
+import { parseSiteswap } from '../../siteswap/index';
+import { BODY_REACH_MPS } from '../../control/directorTargets';
+import { judgeJuggle, speedChecks, type JuggleRequest } from '../../control/verdictRun';
+import { defaultJugglerDef } from '../../sim/index';
+
+export interface GridCell {
+  pattern: string;
+  handPeriodS: number;
+  dwellRatio: number;
+  /** Every throw of the pattern needs a release speed within the body's measured reach. */
+  withinReach: boolean;
+  verdict: string;
+  drops: number;
+  /** The verdict's last reason (the first drop, when dropped). */
+  reason: string;
+}
+
+/** Parses "0.35,0.45" into numbers; null when any entry is not a number. */
+export function parseGridList(text: string): number[] | null {
+  const xs = text.split(',').map((s) => Number(s.trim()));
+  return xs.length > 0 && xs.every((x) => Number.isFinite(x)) ? xs : null;
+}
+
+export async function runTempoGrid(
+  patterns: string[],
+  periods: number[],
+  dwells: number[],
+  seconds: number,
+  request: Omit<JuggleRequest, 'patterns' | 'totalS'>,
+  json: boolean,
+): Promise<number> {
+  const def = defaultJugglerDef();
+  const cells: GridCell[] = [];
+  const t0 = performance.now();
+  for (const pattern of patterns) {
+    const parsed = parseSiteswap(pattern);
+    for (const handPeriodS of periods)
+      for (const dwellRatio of dwells) {
+        const options = { ...request.options, handPeriodS, dwellRatio };
+        const withinReach =
+          parsed.ok &&
+          speedChecks(parsed.value, options, def).every((c) => c.neededMps <= BODY_REACH_MPS);
+        const r = await judgeJuggle({ ...request, options, patterns: [pattern], totalS: seconds });
+        const cell = {
+          pattern,
+          handPeriodS,
+          dwellRatio,
+          withinReach,
+          verdict: r.verdict,
+          drops: r.drops,
+          reason: r.reasons.at(-1) ?? '',
+        };
+        cells.push(cell);
+        if (json) printJsonLine({ ...r, withinReach });
+        else
+          process.stderr.write(
+            `${pattern} period ${handPeriodS} dwell ${dwellRatio}: ${r.verdict}${withinReach ? '' : ' (beyond reach)'}\n`,
+          );
+      }
+  }
+  const reachable = cells.filter((c) => c.withinReach);
+  const sustained = reachable.filter((c) => c.verdict === 'sustained');
+  const summary = {
+    grid: {
+      cells: cells.length,
+      withinReach: reachable.length,
+      sustainedWithinReach: sustained.length,
+      fraction: reachable.length ? sustained.length / reachable.length : 0,
+      sustainedBeyondReach: cells.filter((c) => !c.withinReach && c.verdict === 'sustained').length,
+      seconds,
+      controller: request.controller,
+      wallSeconds: (performance.now() - t0) / 1000,
+      failures: reachable.filter((c) => c.verdict !== 'sustained'),
+    },
+  };
+  if (json) printJsonLine(summary);
+  else
+    process.stderr.write(
+      `${sustained.length} of ${reachable.length} cells within reach sustained ${seconds} s (${(100 * summary.grid.fraction).toFixed(1)} %)\n`,
+    );
+  return summary.grid.failures.length === 0 ? 0 : 1;
+}
