@@ -6,7 +6,7 @@ import type { Hand, Pattern } from '../siteswap/types';
 import type { SceneSnapshot } from '../sim/snapshot';
 import type { Policy } from './policy';
 import type { JugglerSession, SessionEvent, SessionStats } from './session';
-import { createBeatClock, type BeatClock } from './directorClock';
+import { createBeatClock, stepsUntil, type BeatClock } from './directorClock';
 import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './directorPlan';
 import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './directorSwitch';
 import { startupPlan, type FedBall } from './directorStartup';
@@ -539,19 +539,24 @@ export class Director implements JugglerSession {
     for (const hand of [0, 1] as Hand[]) {
       if (this.late[hand] || world.heldBall(hand) === null) continue;
       const e = this.nextEntryFor(hand, this.nextBeat);
-      if (e && e.kind === 'throw' && e.value === 1 && this.releaseTimeS(e) <= now + world.dtS / 2) {
+      if (
+        e &&
+        e.kind === 'throw' &&
+        e.value === 1 &&
+        stepsUntil(this.releaseTimeS(e), now, world.dtS) === 0
+      ) {
         this.releaseAs(hand, e, this.flightS(e, this.releaseTimeS(e)));
         this.releasedEarly.add(e.beat * 2 + hand);
       }
     }
     // Release happens between steps.
-    while (this.clock.timeOfBeat(this.nextBeat) <= now + world.dtS / 2)
+    while (stepsUntil(this.clock.timeOfBeat(this.nextBeat), now, world.dtS) === 0)
       this.executeBeat(this.nextBeat++);
     for (const hand of [0, 1] as Hand[]) {
       const l = this.late[hand];
       if (!l) continue;
       if (l.releaseS === null && now > l.giveUpS) this.late[hand] = null;
-      else if (l.releaseS !== null && now + world.dtS / 2 >= l.releaseS) {
+      else if (l.releaseS !== null && stepsUntil(l.releaseS, now, world.dtS) === 0) {
         this.releaseAs(hand, l.entry, this.lateFlightS(l, now));
         this.late[hand] = null;
       }
@@ -594,8 +599,8 @@ export class Director implements JugglerSession {
       world.buildThrowObservation(
         hand,
         held,
-        // Whole control steps, as the envs give it: the release happens at the nearest step.
-        Math.max(0, Math.round((releaseS - now) / world.dtS) * world.dtS),
+        // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
+        stepsUntil(releaseS, now, world.dtS) * world.dtS,
         this.wantedVelocity(e, flightS),
         this.throwObs.subarray(this.throwArms.length * world.throwObsSize),
       );

@@ -25,3 +25,13 @@ export function createBeatClock(handPeriodS: number, beatZeroS: number): BeatClo
     beatAtOrBefore: (timeS) => Math.floor((timeS - beatZeroS) / beatS + 1e-9),
   };
 }
+
+/**
+ * Control steps from `nowS` until the step on which something due at `timeS` happens: the step
+ * nearest it, the earlier one on a tie (a beat half-way between two steps). 0 means this step.
+ * The one rule for both when the director releases a ball and the time left its throw policy is
+ * told, so that the two agree to the step, as they do in the throw env.
+ */
+export function stepsUntil(timeS: number, nowS: number, dtS: number): number {
+  return Math.max(0, Math.ceil((timeS - nowS) / dtS - 0.5 - 1e-6));
+}

@@ -31,6 +31,22 @@ describe('reference controller in the full scene', () => {
     expect(r.throwVelocityError.mean).toBeLessThan(0.1);
   });
 
+  it('throws on beats half-way between control steps (0.55 s hand period)', async () => {
+    // The throw was once told a step more than the director waited: the first 5 left at 2.6
+    // instead of 4.9 m/s and fell.
+    const r = await judgeJuggle({
+      patterns: ['5'],
+      eachS: 10,
+      totalS: 10,
+      options: { handPeriodS: 0.55, dwellRatio: 0.7, windMps2: 0 },
+      policies: createReferencePolicies(),
+      controller: 'reference',
+      nowMs: () => performance.now(),
+    });
+    expect(r.reasons.at(-1)).toMatch(/^sustained/);
+    expect(r.throwVelocityError.max).toBeLessThan(0.1);
+  });
+
   it('adds a ball while juggling: 3 then 4, no drop', async () => {
     const r = await judge(['3', '4'], 12, 6);
     expect(r.reasons.some((x) => /3 -> 4 at beat/.test(x))).toBe(true);

@@ -1,6 +1,6 @@
 // Unit tests of the director's pure parts: beat clock, throw plan, start-up, throw targets.
 import { describe, expect, it } from 'vitest';
-import { createBeatClock } from '../../src/control/directorClock';
+import { createBeatClock, stepsUntil } from '../../src/control/directorClock';
 import {
   asyncValuesSegment,
   patternSegment,
@@ -94,6 +94,24 @@ describe('beat clock', () => {
     expect(c.beatAtOrBefore(c.timeOfBeat(7))).toBe(7);
     expect(c.beatAtOrBefore(0)).toBe(-2);
   });
+  it('counts the control steps to a beat: the nearest step, the earlier one on a tie', () => {
+    const dt = 0.01;
+    // Beat 0 of a 0.55 s hand period with dwell 0.7 is at 0.385 s, half-way between two steps.
+    const c = createBeatClock(0.55, 0.385);
+    const counts = [0.36, 0.37, 0.38, 0.39].map((now) => stepsUntil(c.timeOfBeat(0), now, dt));
+    expect(counts).toEqual([2, 1, 0, 0]);
+    // On the step grid it is exact, and a count never goes up as time advances.
+    expect(stepsUntil(0.35, 0.3, dt)).toBe(5);
+    expect(stepsUntil(0.35, 0.35, dt)).toBe(0);
+    let last = Infinity;
+    for (let k = 0; k <= 60; k++) {
+      const n = stepsUntil(c.timeOfBeat(3), k * dt, dt);
+      expect(n).toBeLessThanOrEqual(last);
+      if (last !== Infinity && last > 0) expect(n).toBe(last - 1);
+      last = n;
+    }
+  });
+
   it('refuses a non-positive hand period', () => {
     expect(() => createBeatClock(0, 0)).toThrow(/positive/);
   });
