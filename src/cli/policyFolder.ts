@@ -5,6 +5,12 @@ import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { loadPolicyPair, type PolicyPairResult } from '../control/policyLoader';
 
+/** "is missing" when there is no such file, else "cannot be read (<the OS's reason>)". */
+function unreadable(path: string, e: unknown): string {
+  const err = e as NodeJS.ErrnoException;
+  return err.code === 'ENOENT' ? `${path} is missing` : `${path} cannot be read (${err.message})`;
+}
+
 /** Loads `<dir>/catch.onnx`, `<dir>/throw.onnx` and their `.json`, or says which file is wrong. */
 export function loadPolicyFolder(dir: string): Promise<PolicyPairResult> {
   return loadPolicyPair({
@@ -14,16 +20,23 @@ export function loadPolicyFolder(dir: string): Promise<PolicyPairResult> {
       let modelBytes: Uint8Array;
       try {
         modelBytes = new Uint8Array(await readFile(onnxPath));
-      } catch {
-        throw new Error(`no learned ${role} policy: ${onnxPath} is missing`);
+      } catch (e) {
+        throw new Error(`no learned ${role} policy: ${unreadable(onnxPath, e)}`);
+      }
+      let text: string;
+      try {
+        text = await readFile(jsonPath, 'utf8');
+      } catch (e) {
+        throw new Error(`no usable metadata for the ${role} policy: ${unreadable(jsonPath, e)}`);
       }
       try {
-        return { modelBytes, metadata: JSON.parse(await readFile(jsonPath, 'utf8')) as unknown };
+        return { modelBytes, metadata: JSON.parse(text) as unknown };
       } catch (e) {
         throw new Error(
           `no usable metadata for the ${role} policy: ${jsonPath}: ${(e as Error).message}`,
         );
       }
     },
+    modelName: (role) => join(dir, `${role}.onnx`),
   });
 }

@@ -1,6 +1,7 @@
 // A Policy over an exported ONNX actor, run by onnxruntime-web (wasm) in Node and in the browser.
 // The caller passes the model bytes and its metadata JSON (no fs or fetch here); a model whose env
-// spec hash, role or sizes do not match what the caller expects is refused with a clear message.
+// spec hash, role or sizes (in its metadata, and in the graph itself) do not match what the caller
+// expects is refused with a clear message.
 import * as ort from 'onnxruntime-web';
 import type { Policy, PolicyRole } from './policy';
 
@@ -8,6 +9,8 @@ import type { Policy, PolicyRole } from './policy';
 export interface PolicyMetadata {
   format: string;
   name: string;
+  /** The env the actor was exported for ("catch", "throw"); older files only have `name`. */
+  role?: string;
   onnx: string;
   opset: number;
   inputName: string;
@@ -46,6 +49,12 @@ export function checkPolicyMetadata(
       ok: false,
       message: `${where}: metadata format is ${JSON.stringify(m.format)}, expected "${POLICY_FORMAT}"`,
     };
+  const role = m.role ?? m.name;
+  if (role !== expected.role)
+    return {
+      ok: false,
+      message: `${where}: the metadata is for the ${JSON.stringify(role)} role, expected "${expected.role}"`,
+    };
   if (m.envSpecHash !== expected.envSpecHash)
     return {
       ok: false,
@@ -63,6 +72,50 @@ export function checkPolicyMetadata(
   if (typeof m.inputName !== 'string' || typeof m.outputName !== 'string')
     return { ok: false, message: `${where}: metadata lacks inputName/outputName` };
   return { ok: true, metadata: m as PolicyMetadata };
+}
+
+/** A tensor's shape as written in a message: `[batch, 17]`; `[?]` when the model does not say. */
+function shapeText(meta: ort.InferenceSession.ValueMetadata | undefined): string {
+  if (!meta || !meta.isTensor || meta.shape.length === 0) return '[?]';
+  return `[${meta.shape.join(', ')}]`;
+}
+
+/**
+ * Why the graph itself does not fit `expected`, or null: its declared input and output shapes
+ * must be [batch, obsSize] and [batch, actionSize], and one zero observation must give
+ * actionSize values. (The metadata's sizes alone let a throw model served as catch.onnx through,
+ * to fail on the first step.)
+ */
+async function graphProblem(
+  session: ort.InferenceSession,
+  m: PolicyMetadata,
+  expected: PolicyExpectation,
+): Promise<string | null> {
+  const input = session.inputMetadata.find((v) => v.name === m.inputName);
+  const output = session.outputMetadata.find((v) => v.name === m.outputName);
+  const mismatch = (): string =>
+    `the model's input ${m.inputName} is ${shapeText(input)} and its output ${m.outputName} ` +
+    `${shapeText(output)}; the ${expected.role} env needs [batch, ${expected.obsSize}] and ` +
+    `[batch, ${expected.actionSize}]`;
+  const fits = (meta: ort.InferenceSession.ValueMetadata | undefined, size: number): boolean => {
+    if (!meta || !meta.isTensor || meta.shape.length === 0) return true; // undeclared: probed below
+    const last = meta.shape[meta.shape.length - 1];
+    return meta.shape.length === 2 && (typeof last !== 'number' || last === size);
+  };
+  if (!fits(input, expected.obsSize) || !fits(output, expected.actionSize)) return mismatch();
+  let values: number;
+  try {
+    const obs = new Float32Array(expected.obsSize);
+    const out = await session.run({
+      [m.inputName]: new ort.Tensor('float32', obs, [1, expected.obsSize]),
+    });
+    values = out[m.outputName].data.length;
+  } catch (err) {
+    return `${mismatch()} (a ${expected.obsSize}-value observation does not run: ${(err as Error).message.split('\n')[0]})`;
+  }
+  if (values !== expected.actionSize)
+    return `${mismatch()} (one observation gives ${values} values)`;
+  return null;
 }
 
 /** The model could not be used (spec mismatch, bad bytes, bad output); the message says why. */
@@ -127,6 +180,11 @@ export class OnnxPolicy implements Policy {
       throw new PolicyLoadError(
         `${options.expected.role} policy: model has inputs [${session.inputNames.join(', ')}] and outputs [${session.outputNames.join(', ')}], metadata says ${m.inputName} -> ${m.outputName}`,
       );
+    const problem = await graphProblem(session, m, options.expected);
+    if (problem !== null) {
+      await session.release();
+      throw new PolicyLoadError(`${options.expected.role} policy: ${problem}`);
+    }
     return new OnnxPolicy(session, m, options.expected);
   }
 

@@ -130,6 +130,7 @@ export function fixtureMetadata(
   return {
     format: 'cascade-policy/1',
     name: role,
+    role,
     onnx: `${role}.onnx`,
     opset: 17,
     inputName: 'obs',

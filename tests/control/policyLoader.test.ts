@@ -1,6 +1,9 @@
 // The shared policy loader (src/control/policyLoader.ts) with files from a test source: what it
-// asks of a model, how a refusal is worded, and which role a failure is reported for; and the
-// command line's folder reader on a folder that does not exist.
+// asks of a model (its metadata and its graph), how a refusal is worded, and which role a failure
+// is reported for; and the command line's folder reader on missing, unreadable and mixed-up files.
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { loadPolicyFolder } from '../../src/cli/policyFolder';
 import type { PolicyRole } from '../../src/control/policy';
@@ -60,6 +63,34 @@ describe('loadPolicyPair', () => {
       expect(named.message).toMatch(/^here\/catch\.onnx could not be used: catch policy: /);
   });
 
+  it('refuses a throw model served as the catch model, naming the file and both shapes', async () => {
+    // The metadata is the catch policy's, so only the graph itself shows the mix-up.
+    const swapped = async (role: PolicyRole): Promise<PolicyFiles> =>
+      role === 'catch' ? { ...files('catch'), modelBytes: files('throw').modelBytes } : files(role);
+    expect(await loadPolicyPair(source(swapped, true))).toEqual({
+      ok: false,
+      message:
+        `here/catch.onnx could not be used: catch policy: the model's input obs is ` +
+        `[batch, ${THROW_OBS_SIZE}] and its output action [batch, ${ACTION_SIZE}]; the catch env ` +
+        `needs [batch, ${CATCH_OBS_SIZE}] and [batch, ${ACTION_SIZE}]`,
+    });
+  });
+
+  it('refuses metadata whose role is another one', async () => {
+    const wrongRole = async (role: PolicyRole): Promise<PolicyFiles> => {
+      const f = files(role);
+      return role === 'throw'
+        ? { ...f, metadata: { ...(f.metadata as object), role: 'catch' } }
+        : f;
+    };
+    expect(await loadPolicyPair(source(wrongRole, true))).toEqual({
+      ok: false,
+      message:
+        'here/throw.onnx could not be used: throw policy: the metadata is for the "catch" role, ' +
+        'expected "throw"',
+    });
+  });
+
   it('reports the catch policy’s failure first, even when the throw policy fails sooner', async () => {
     const r = await loadPolicyPair(
       source(async (role) => {
@@ -93,5 +124,42 @@ describe('loadPolicyFolder', () => {
       ok: false,
       message: 'no learned catch policy: no/such/dir/catch.onnx is missing',
     });
+  });
+
+  it('calls a file that is there but cannot be read unreadable, with the OS’s reason', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cascade-policies-'));
+    try {
+      // A folder in the model's place: unreadable as a file whoever runs the test (root too).
+      mkdirSync(join(dir, 'catch.onnx'));
+      const r = await loadPolicyFolder(dir);
+      expect(r.ok).toBe(false);
+      if (!r.ok)
+        expect(r.message).toMatch(
+          new RegExp(`^no learned catch policy: ${dir}/catch\\.onnx cannot be read \\(EISDIR: `),
+        );
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+
+  it('names the model file when the graph does not fit', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cascade-policies-'));
+    try {
+      for (const role of ['catch', 'throw'] as const) {
+        writeFileSync(join(dir, `${role}.json`), JSON.stringify(files(role).metadata));
+        writeFileSync(
+          join(dir, `${role}.onnx`),
+          files(role === 'catch' ? 'throw' : role).modelBytes,
+        );
+      }
+      const r = await loadPolicyFolder(dir);
+      expect(r.ok).toBe(false);
+      if (!r.ok)
+        expect(r.message).toMatch(
+          new RegExp(`^${dir}/catch\\.onnx could not be used: catch policy: the model's input`),
+        );
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
   });
 });

@@ -30,6 +30,8 @@ function exportedModels(): { dir: string; name: string }[] {
 
 function load(dir: string, name: string) {
   const metadata = JSON.parse(readFileSync(join(dir, `${name}.json`), 'utf8')) as PolicyMetadata;
+  // The test env's actor stands in for a catch policy (the loader checks the metadata's role).
+  if (metadata.role === 'test-reach') metadata.role = 'catch';
   const golden = JSON.parse(readFileSync(join(dir, `${name}.golden.json`), 'utf8')) as Golden;
   const modelBytes = new Uint8Array(readFileSync(join(dir, `${name}.onnx`)));
   return { metadata, golden, modelBytes };
@@ -88,6 +90,12 @@ describe('OnnxPolicy refuses what does not fit', () => {
     await expect(
       OnnxPolicy.create({ modelBytes, metadata, expected: { ...expected, obsSize: 9 } }),
     ).rejects.toThrow(/takes 4 observations/);
+  });
+
+  it('metadata written for another role', async () => {
+    await expect(
+      OnnxPolicy.create({ modelBytes, metadata, expected: { ...expected, role: 'throw' } }),
+    ).rejects.toThrow('throw policy: the metadata is for the "catch" role, expected "throw"');
   });
 
   it('bytes that are not a model', async () => {

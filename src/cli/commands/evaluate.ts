@@ -217,7 +217,7 @@ export async function run(argv: string[]): Promise<number> {
     });
   } catch (err) {
     if (err instanceof PolicyLoadError) {
-      process.stderr.write(`cascade evaluate: ${err.message}\n`);
+      process.stderr.write(`cascade evaluate: ${modelPath} could not be used: ${err.message}\n`);
       return 1;
     }
     throw err;
