@@ -2,17 +2,21 @@
 // the notation services for a pattern; entry points (CLI, web app, embed) drive the session.
 // Browser-safe: no Node APIs here.
 import { defaultJugglerDef, type JugglerDef } from '../sim';
-import { Director } from './director';
 import { createDirectorNotation } from './directorNotation';
 import { PlanckDirectorWorld } from './directorPlanckWorld';
 import type { Pattern } from '../siteswap/types';
 import type { Policy } from './policy';
+import { createReferencePolicies } from './reference';
 import type { JugglerSession, SessionOptions } from './session';
+import { PolicySupervisor } from './supervisedPolicy';
+import { SupervisedDirector } from './supervisedSession';
 import { unsupportedReason } from './verdict';
 
 export type { Policy, PolicyRole } from './policy';
 export type { JugglerSession, SessionEvent, SessionOptions, SessionStats } from './session';
 export { Director } from './director';
+export type { PolicyNotice } from './supervisedPolicy';
+export { SupervisedDirector } from './supervisedSession';
 export { describePattern, unsupportedReason, type Verdict } from './verdict';
 
 /** Thesis Table 1 hand period and the thesis's dwell ratio; no wind. */
@@ -44,11 +48,13 @@ export function checkSessionOptions(o: SessionOptions): string | null {
 
 /**
  * A juggling session for `pattern` with the given policies (the left arm uses them mirrored).
- * Bad notation, a pattern this body cannot do, or bad options come back as a message.
+ * Bad notation, a pattern this body cannot do, or bad options come back as a message. A policy
+ * that throws, or answers with the wrong number of values or a non-finite one, is replaced by the
+ * reference controller for its role at once, with a 'notice' event (supervisedPolicy.ts).
  */
 export function createJugglerSession(
   args: CreateSessionArgs,
-): { ok: true; session: Director } | { ok: false; message: string } {
+): { ok: true; session: SupervisedDirector } | { ok: false; message: string } {
   const options = { ...defaultSessionOptions(), ...args.options };
   const bad = checkSessionOptions(options);
   if (bad) return { ok: false, message: bad };
@@ -76,15 +82,25 @@ export function createJugglerSession(
         ok: false,
         message: `the ${role} policy ${args.policies[role].name} takes ${args.policies[role].obsSize} observations and gives ${args.policies[role].actionSize} actions; this body needs ${size} and ${world.actionSize}`,
       };
-  const session: JugglerSession & Director = new Director({
-    world,
-    pattern: parsed.pattern,
-    policies: args.policies,
-    notation,
-    handPeriodS: options.handPeriodS,
-    windMps2: options.windMps2,
-    aimIntoWind: options.aimIntoWind ?? true,
-    ...args.director,
-  });
+  const supervisor = new PolicySupervisor(
+    () => world.timeS,
+    createReferencePolicies(args.def ?? defaultJugglerDef()),
+  );
+  const session: JugglerSession & SupervisedDirector = new SupervisedDirector(
+    {
+      world,
+      pattern: parsed.pattern,
+      policies: {
+        catch: supervisor.supervise(args.policies.catch),
+        throw: supervisor.supervise(args.policies.throw),
+      },
+      notation,
+      handPeriodS: options.handPeriodS,
+      windMps2: options.windMps2,
+      aimIntoWind: options.aimIntoWind ?? true,
+      ...args.director,
+    },
+    supervisor,
+  );
   return { ok: true, session };
 }

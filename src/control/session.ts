@@ -36,10 +36,13 @@ export interface SessionStats {
   catchHeightError: { mean: number; max: number };
 }
 
-/** A change the director announces for the UI (throws, catches, drops with reasons). */
+/**
+ * A change the director announces for the UI (throws, catches, drops with reasons); 'notice': a
+ * policy failed and the reference controller took its role over (supervisedPolicy.ts).
+ */
 export interface SessionEvent {
   timeS: number;
-  kind: 'throw' | 'catch' | 'drop' | 'pattern' | 'ball-added' | 'ball-removed' | 'error';
+  kind: 'throw' | 'catch' | 'drop' | 'pattern' | 'ball-added' | 'ball-removed' | 'error' | 'notice';
   hand?: 0 | 1;
   ball?: number;
   value?: number;

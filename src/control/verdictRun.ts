@@ -8,6 +8,7 @@ import { createDirectorNotation } from './directorNotation';
 import { BODY_REACH_MPS, throwVelocityMps } from './directorTargets';
 import type { Policy } from './policy';
 import type { SessionEvent, SessionOptions } from './session';
+import type { PolicyNotice } from './supervisedPolicy';
 import {
   describePattern,
   invalidNotationReasons,
@@ -57,6 +58,11 @@ export interface JuggleReport {
   aimIntoWind: boolean;
   handPeriodS: number;
   dwellRatio: number;
+  /**
+   * Policies that failed (threw, or gave a wrong-sized or non-finite answer) and were replaced by
+   * the reference controller for the rest of the run; empty when every query was answered.
+   */
+  policyNotices: PolicyNotice[];
 }
 
 type ReportHead = Pick<JuggleRequest, 'patterns' | 'controller' | 'options'>;
@@ -82,6 +88,7 @@ function emptyReport(req: ReportHead, verdict: Verdict, reasons: string[]): Jugg
     aimIntoWind: req.options.aimIntoWind ?? true,
     handPeriodS: req.options.handPeriodS,
     dwellRatio: req.options.dwellRatio,
+    policyNotices: [],
   };
 }
 
@@ -114,7 +121,8 @@ export function speedChecks(
 }
 
 function collectPatternEvents(events: SessionEvent[], reasons: string[]): void {
-  for (const e of events) if (e.kind === 'pattern' || e.kind === 'error') reasons.push(e.message);
+  for (const e of events)
+    if (e.kind === 'pattern' || e.kind === 'error' || e.kind === 'notice') reasons.push(e.message);
 }
 
 /**
@@ -207,5 +215,6 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     aimIntoWind: req.options.aimIntoWind ?? true,
     handPeriodS: req.options.handPeriodS,
     dwellRatio: req.options.dwellRatio,
+    policyNotices: [...session.policyNotices()],
   };
 }

@@ -116,6 +116,28 @@ export function mlpModel(
     .done();
 }
 
+/**
+ * ONNX bytes of an actor that loads (its shapes fit) but answers NaN to every observation:
+ * `action = sqrt(obs · 0 − 1)`. For the tests of a policy failing while juggling.
+ */
+export function nanModel(obsSize: number, actionSize: number): Uint8Array {
+  const graph = new Pb();
+  graph.msg(1, node('MatMul', ['obs', 'W0'], 'mm0'));
+  graph.msg(1, node('Add', ['mm0', 'b0'], 'add0'));
+  graph.msg(1, node('Sqrt', ['add0'], 'action'));
+  graph.str(2, 'nan-actor');
+  graph.msg(5, initializer('W0', [obsSize, actionSize], new Float32Array(obsSize * actionSize)));
+  graph.msg(5, initializer('b0', [actionSize], new Float32Array(actionSize).fill(-1)));
+  graph.msg(11, valueInfo('obs', ['batch', obsSize]));
+  graph.msg(12, valueInfo('action', ['batch', actionSize]));
+  return new Pb()
+    .int(1, 8) // ir_version 8
+    .str(2, 'cascade-browser-test')
+    .msg(7, graph)
+    .msg(8, new Pb().str(1, '').int(2, 17)) // opset 17
+    .done();
+}
+
 /** ONNX bytes of `action = tanh(obs · W)` (the smallest loadable actor). */
 export function linearTanhModel(obsSize: number, actionSize: number, seed: number): Uint8Array {
   return mlpModel(obsSize, [], actionSize, seed);

@@ -1,8 +1,15 @@
 // `cli juggle` from a separate process: the JSON contract, exit codes, and clear messages for an
-// invalid pattern and for missing learned policies (no stack traces). Kept to a few spawns.
+// invalid pattern, for missing learned policies and for one that answers NaN while juggling (no
+// stack traces). Kept to a few spawns.
 import { spawnSync } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseGridList } from '../../src/cli/commands/tempoGrid';
+import { ACTION_SIZE } from '../../src/env/actions';
+import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
+import { fixtureMetadata, linearTanhModel, nanModel } from '../browser/onnxFixture';
 
 function juggle(args: string[]) {
   const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', 'juggle', ...args], {
@@ -68,6 +75,39 @@ describe('cli juggle', () => {
     expect(j.verdict).toBe('no-policy');
     expect(j.reasons[0]).toMatch(/no learned catch policy: no\/such\/dir\/catch\.onnx is missing/);
     expect(r.stderr).toBe('');
+  });
+
+  it('finishes on the reference when a learned policy answers NaN, and says so (exit 1)', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cascade-nan-policy-'));
+    try {
+      writeFileSync(join(dir, 'catch.onnx'), nanModel(CATCH_OBS_SIZE, ACTION_SIZE));
+      writeFileSync(join(dir, 'throw.onnx'), linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2));
+      for (const role of ['catch', 'throw'] as const)
+        writeFileSync(join(dir, `${role}.json`), JSON.stringify(fixtureMetadata(role)));
+      const r = juggle(['3', '--seconds', '1', '--policies', dir, '--json']);
+      expect(r.code).toBe(1);
+      const lines = r.stdout.trim().split('\n');
+      expect(lines).toHaveLength(1);
+      const j = JSON.parse(lines[0]);
+      expect(j.simSeconds).toBeCloseTo(1, 5);
+      expect(j.policyNotices).toEqual([
+        expect.objectContaining({
+          role: 'catch',
+          policy: 'learned:catch',
+          replacement: 'reference:catch',
+          problem: expect.stringMatching(/^learned:catch: the model produced NaN for action 0$/),
+        }),
+      ]);
+      expect(j.reasons).toContain(j.policyNotices[0].message);
+      expect(r.stderr).not.toMatch(/internal error/);
+      const human = juggle(['3', '--seconds', '0.5', '--policies', dir]);
+      expect(human.code).toBe(1);
+      expect(human.stderr).toMatch(
+        /^3: \w+ \(learned controller; the reference controller took over the catch at \d+\.\d\d s\)\n/,
+      );
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
   });
 
   it('runs a tempo grid: one line per cell, reach from the release speeds, a summary', () => {

@@ -1,7 +1,8 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
 // [--json]`: runs the physics juggler headless and prints the verdict (docs/design.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
-// possible in this body, or no learned policy could be loaded; 2 for bad arguments.
+// possible in this body, no learned policy could be loaded or one failed while juggling (the
+// reference controller then finished its role: policyNotices); 2 for bad arguments.
 import { parseArgs, printJsonLine, UsageError } from '../args';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
 import { checkSessionOptions } from '../../control/index';
@@ -44,11 +45,27 @@ tossed in or put away when the count changes).
                      withinReach: every release speed within the body's reach), then a summary
                      {"grid":...}: how many cells within reach were sustained
   --json             one JSON object per line on stdout, nothing else there
-Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy, 2 bad arguments.`;
+A policy that fails while juggling (throws, NaN, wrong size) is replaced by the reference controller
+for its role; the report says so (policyNotices) and the exit status is 1.
+Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy / a policy
+failed, 2 bad arguments.`;
+
+/** "(learned controller)", or what took over from it: "(learned controller; the reference ...)". */
+function controllerText(r: JuggleReport): string {
+  const replaced = r.policyNotices.map(
+    (n) => `the reference controller took over the ${n.role} at ${n.timeS.toFixed(2)} s`,
+  );
+  return `(${[`${r.controller} controller`, ...replaced].join('; ')})`;
+}
+
+/** 0 only when every ball stayed up with the controller asked for. */
+function exitStatus(r: JuggleReport): number {
+  return r.verdict === 'sustained' && r.policyNotices.length === 0 ? 0 : 1;
+}
 
 function humanReport(r: JuggleReport): string {
   const lines = [
-    `${r.patterns.join(' -> ')}: ${r.verdict.toUpperCase()} (${r.controller} controller)`,
+    `${r.patterns.join(' -> ')}: ${r.verdict.toUpperCase()} ${controllerText(r)}`,
     ...r.reasons.map((x) => `  - ${x}`),
   ];
   if (r.simSeconds > 0)
@@ -209,7 +226,7 @@ export async function run(argv: string[]): Promise<number> {
   const report = await judgeJuggle({ ...request, patterns: positional, totalS: seconds });
   if (json) printJsonLine(report);
   else process.stderr.write(humanReport(report) + '\n');
-  return report.verdict === 'sustained' ? 0 : 1;
+  return exitStatus(report);
 }
 
 /** Juggles each pattern alone for `seconds`; prints per-pattern lines and a summary. */
