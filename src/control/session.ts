@@ -3,6 +3,7 @@
 import type { SceneSnapshot } from '../sim/snapshot';
 import type { Pattern } from '../siteswap/types';
 import type { BeatClock } from './directorClock';
+import type { PolicyRole } from './policy';
 
 export interface SessionOptions {
   /** Hand period in seconds (thesis Table 1: 0.5). */
@@ -46,6 +47,8 @@ export interface SessionEvent {
   hand?: 0 | 1;
   ball?: number;
   value?: number;
+  /** For a 'notice': the role whose policy the reference controller took over. */
+  role?: PolicyRole;
   /** Wanted and achieved release velocity for throws, m/s. */
   wanted?: [number, number];
   achieved?: [number, number];

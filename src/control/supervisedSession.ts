@@ -17,7 +17,7 @@ export class SupervisedDirector extends Director {
   override drainEvents(): SessionEvent[] {
     const events = super.drainEvents();
     for (const n of this.supervisor.drainNew())
-      events.push({ timeS: n.timeS, kind: 'notice', message: n.message });
+      events.push({ timeS: n.timeS, kind: 'notice', role: n.role, message: n.message });
     return events;
   }
 

@@ -1,19 +1,9 @@
 // <cascade-juggler pattern="531" view="2d"> custom element for docs sites: a canvas in a shadow
 // root running the juggler. Attributes: pattern, view (2d|3d), period (s), dwell, wind (m/s²),
 // speed, trails, controller (learned|reference) and policies (URL of a folder with catch/throw .onnx).
-import { DEFAULT_SETTINGS, parseSettings, type AppSettings } from '../ui/urlState';
+import type { AppSettings } from '../ui/urlState';
+import { elementBadge, elementSettings, SETTING_ATTRIBUTES } from './elementState';
 import { MiniJuggler } from './miniJuggler';
-
-const ATTRIBUTES = [
-  'pattern',
-  'view',
-  'period',
-  'dwell',
-  'wind',
-  'speed',
-  'trails',
-  'controller',
-] as const;
 
 const SHADOW_CSS = `
 :host { display: inline-block; position: relative; width: 480px; height: 360px; }
@@ -26,7 +16,7 @@ canvas { display: block; width: 100%; height: 100%; }
 `;
 
 export class CascadeJugglerElement extends HTMLElement {
-  static observedAttributes = [...ATTRIBUTES, 'policies'];
+  static observedAttributes = [...SETTING_ATTRIBUTES, 'policies'];
   private juggler: MiniJuggler | null = null;
   private canvas: HTMLCanvasElement;
   private readonly badge: HTMLElement;
@@ -48,16 +38,12 @@ export class CascadeJugglerElement extends HTMLElement {
     root.append(style, this.canvas, this.badge, this.noticeBox);
   }
 
-  /** Settings from the attributes, checked by the same rules as the app's URL. */
+  /**
+   * Settings from the attributes, checked by the same rules as the app's URL; the learned
+   * controller when `policies` names a folder (unless `controller` says otherwise).
+   */
   settings(): { settings: AppSettings; notices: string[] } {
-    const params = new URLSearchParams();
-    for (const name of ATTRIBUTES) {
-      const v = this.getAttribute(name);
-      if (v !== null) params.set(name, v);
-    }
-    // The element's default is the reference controller unless it is told where policies live.
-    const base: AppSettings = { ...DEFAULT_SETTINGS, controller: 'reference' };
-    return parseSettings(params.toString(), base);
+    return elementSettings((name) => this.getAttribute(name));
   }
 
   connectedCallback(): void {
@@ -102,8 +88,8 @@ export class CascadeJugglerElement extends HTMLElement {
         notice: (m) => {
           this.noticeBox.textContent = `${this.noticeBox.textContent ?? ''} ${m}`.trim();
         },
-        controller: (kind, detail, loading) => {
-          this.badge.textContent = kind === 'learned' ? 'learned' : 'reference';
+        controller: (kind, detail, loading, replaced) => {
+          this.badge.textContent = elementBadge(kind, replaced);
           this.badge.title = detail;
           this.badge.dataset.loading = String(loading);
         },

@@ -29,9 +29,15 @@ function main(): void {
     settings,
     {
       notice,
-      controller: (kind, detail, loading) => {
+      controller: (kind, detail, loading, replaced) => {
         badge.dataset.controller = kind;
-        badge.textContent = kind === 'learned' ? 'learned' : 'reference controller';
+        badge.dataset.replaced = replaced.join(' ');
+        badge.textContent =
+          kind === 'reference'
+            ? 'reference controller'
+            : replaced.length > 0
+              ? `learned (reference ${replaced[0]}: the learned one failed)`
+              : 'learned';
         badge.title = detail;
         badge.dataset.loading = String(loading);
       },

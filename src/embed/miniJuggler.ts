@@ -1,5 +1,6 @@
 // The juggler with minimal chrome, shared by embed.html and <cascade-juggler>: parse settings,
 // start on the reference controller at once, switch to the learned policies when they load.
+import type { PolicyRole } from '../control/policy';
 import type { SessionOptions } from '../control/session';
 import type { Pattern } from '../siteswap/types';
 import { BallColours } from '../ui/ballColours';
@@ -10,18 +11,25 @@ import {
   unsupportedReason,
   type Controller,
 } from '../ui/jugglerFactory';
-import { JugglerRunner } from '../ui/jugglerRunner';
+import { JugglerRunner, type RunnerFrame } from '../ui/jugglerRunner';
 import { loadLearnedController } from '../ui/policyLoader';
 import { DEFAULT_SETTINGS, type AppSettings } from '../ui/urlState';
+import { takeOverRoles } from './elementState';
 
 export interface MiniJugglerHooks {
   /** A sentence for the user (bad pattern, policies unavailable, a stopped simulation). */
   notice: (message: string) => void;
   /**
-   * The controller now driving the juggler, why when it is not the one asked for, and whether the
-   * learned policies are still loading (the juggler restarts on them when they arrive).
+   * The controller now driving the juggler, why when it is not the one asked for, whether the
+   * learned policies are still loading (the juggler restarts on them when they arrive), and the
+   * roles whose learned policy failed while juggling (the reference controller does them now).
    */
-  controller: (kind: Controller['kind'], detail: string, loading: boolean) => void;
+  controller: (
+    kind: Controller['kind'],
+    detail: string,
+    loading: boolean,
+    replaced: readonly PolicyRole[],
+  ) => void;
 }
 
 export class MiniJuggler {
@@ -29,6 +37,8 @@ export class MiniJuggler {
   private readonly colours = new BallColours();
   private readonly reference = referenceController();
   private learned: Controller | null = null;
+  /** Roles the reference controller took over in the running session. */
+  private replaced: PolicyRole[] = [];
   private settings: AppSettings;
   /** The pattern juggled, parsed once (null only if even the default were not valid). */
   private readonly juggled: Pattern | null;
@@ -48,7 +58,10 @@ export class MiniJuggler {
       trails: settings.trails,
       speed: settings.speed,
       colours: (snap) => this.colours.forBalls(snap.ballCount),
-      onFrame: (f) => this.colours.observe(f.events),
+      onFrame: (f) => {
+        this.colours.observe(f.events);
+        this.takeOver(f.events);
+      },
       onError: (m) => hooks.notice(m),
     });
     this.juggled = this.choosePattern();
@@ -61,6 +74,7 @@ export class MiniJuggler {
         'reference',
         settings.controller === 'learned' ? 'no policies location given' : '',
         false,
+        [],
       );
   }
 
@@ -107,18 +121,29 @@ export class MiniJuggler {
       this.hooks.notice(created.message);
       return;
     }
+    this.replaced = [];
     this.runner.setSession(created.session);
   }
 
+  /** A policy failed while juggling (a 'notice' event): say so, and which role the badge. */
+  private takeOver(events: RunnerFrame['events']): void {
+    const next = takeOverRoles(this.replaced, events);
+    if (next.notices.length === 0) return;
+    this.replaced = next.roles;
+    for (const n of next.notices) this.hooks.notice(n);
+    const kind = this.learned && this.replaced.length < 2 ? 'learned' : 'reference';
+    this.hooks.controller(kind, next.notices.at(-1) ?? '', false, this.replaced);
+  }
+
   private async loadLearned(base: string): Promise<void> {
-    this.hooks.controller('reference', 'loading learned policies…', true);
+    this.hooks.controller('reference', 'loading learned policies…', true, []);
     const result = await loadLearnedController(base, () => {}, this.hasManifest);
     if (result.ok) {
       this.learned = result.controller;
       this.start();
-      this.hooks.controller('learned', '', false);
+      this.hooks.controller('learned', '', false, []);
     } else {
-      this.hooks.controller('reference', result.message, false);
+      this.hooks.controller('reference', result.message, false, []);
     }
   }
 

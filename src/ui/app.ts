@@ -117,6 +117,10 @@ export class CascadeApp {
     for (const e of frame.events) {
       this.panel.event(e);
       if (e.kind === 'error') showNotice(e.message);
+      if (e.kind === 'notice' && e.role) {
+        this.juggler.policyReplaced(e.role, e.message);
+        showControllerBadge(this.juggler.controllerState());
+      }
       if (e.kind === 'pattern' || e.kind === 'ball-added' || e.kind === 'ball-removed')
         this.juggler.follow();
     }

@@ -1,10 +1,13 @@
 // The page's juggler lifecycle without a page: the parsed pattern goes into the session as it is,
-// switches and ball changes are followed, refusals and missing policies become notices.
+// switches and ball changes are followed, refusals and missing policies become notices, and a
+// learned policy failing while juggling shows in a notice and on the badge.
 import { describe, expect, it } from 'vitest';
+import type { Policy } from '../control/policy';
 import type { JugglerSession } from '../control/session';
 import { createReferencePolicies } from '../control/reference';
 import type { Pattern } from '../siteswap/types';
 import { parsePattern } from './jugglerFactory';
+import { controllerBadge } from './learnedPolicies';
 import { SessionLifecycle } from './sessionLifecycle';
 import { DEFAULT_SETTINGS, type AppSettings } from './urlState';
 
@@ -82,6 +85,8 @@ describe('SessionLifecycle', () => {
       wanted: 'learned',
       problem: null,
       loading: true,
+      replaced: [],
+      replacedWhy: null,
     });
     learned.juggler.policiesLoaded({
       ok: true,
@@ -99,6 +104,67 @@ describe('SessionLifecycle', () => {
       problem: expect.any(String),
       loading: false,
     });
+  });
+
+  it('shows a learned policy that fails while juggling in a notice and on the badge', async () => {
+    const { seen, juggler } = lifecycle('3', 'learned');
+    const reference = createReferencePolicies();
+    // A "learned" catch policy that answers NaN: the session hands the catch to the reference.
+    const broken: Policy = {
+      name: 'learned:catch',
+      role: 'catch',
+      obsSize: reference.catch.obsSize,
+      actionSize: reference.catch.actionSize,
+      act: async (_obs, batch) => new Float32Array(batch * reference.catch.actionSize).fill(NaN),
+    };
+    juggler.policiesLoaded({
+      ok: true,
+      controller: { kind: 'learned', policies: { catch: broken, throw: reference.throw } },
+    });
+    const session = juggler.session!;
+    const events = [];
+    for (let i = 0; i < 100; i++) {
+      await session.step();
+      events.push(...session.drainEvents());
+    }
+    // What app.ts does with each frame's events.
+    for (const e of events)
+      if (e.kind === 'notice' && e.role) juggler.policyReplaced(e.role, e.message);
+    expect(seen.notices).toEqual([
+      expect.stringMatching(/^The catch policy stopped working at .*learned:catch returned NaN/),
+    ]);
+    const state = juggler.controllerState();
+    expect(state).toMatchObject({ active: 'learned', replaced: ['catch'] });
+    expect(controllerBadge(state)).toEqual({
+      text: 'learned policies, reference catch (the learned catch failed)',
+      controller: 'learned',
+      title: seen.notices[0],
+    });
+    // A fresh start tries the learned policies again: the badge no longer says replaced.
+    juggler.restart();
+    expect(controllerBadge(juggler.controllerState()).text).toBe('learned policies');
+  });
+
+  it('words the badge for each controller state', () => {
+    const base = {
+      active: 'learned' as const,
+      wanted: 'learned' as const,
+      problem: null,
+      loading: false,
+      replaced: [] as ('catch' | 'throw')[],
+      replacedWhy: null,
+    };
+    expect(controllerBadge({ ...base, replaced: ['throw', 'catch'], replacedWhy: 'x' })).toEqual({
+      text: 'reference controller (learned policies failed)',
+      controller: 'reference',
+      title: 'x',
+    });
+    expect(controllerBadge({ ...base, active: 'reference', problem: 'gone' }).text).toBe(
+      'reference controller (learned policies unavailable)',
+    );
+    expect(controllerBadge({ ...base, active: 'reference', wanted: 'reference' }).text).toBe(
+      'reference controller',
+    );
   });
 
   it.each(['0', '[54]'])(

@@ -2,6 +2,7 @@
 // policies once they arrive), fresh starts (new hand period, dwell or controller), switches to a
 // parsed pattern, balls added and removed, and following the pattern the director juggles now.
 // No DOM: the page hears of each change through the hooks.
+import type { PolicyRole } from '../control/policy';
 import type { JugglerSession, SessionOptions } from '../control/session';
 import type { Pattern } from '../siteswap/types';
 import {
@@ -28,6 +29,9 @@ export class SessionLifecycle {
   private learned: Controller | null = null;
   private learnedProblem: string | null = null;
   private policiesLoading = true;
+  /** Roles whose policy failed in the current session (the reference controller took them). */
+  private replaced: PolicyRole[] = [];
+  private replacedWhy: string | null = null;
   /** The last pattern a session started on or followed: what a failed start falls back to. */
   private lastGood: Pattern | null = null;
 
@@ -54,6 +58,8 @@ export class SessionLifecycle {
       wanted: this.settings.controller,
       problem: this.learnedProblem,
       loading: this.policiesLoading,
+      replaced: [...this.replaced],
+      replacedWhy: this.replacedWhy,
     };
   }
 
@@ -94,6 +100,8 @@ export class SessionLifecycle {
 
   private began(session: JugglerSession, pattern: Pattern): void {
     this.current = session;
+    this.replaced = [];
+    this.replacedWhy = null;
     this.lastGood = pattern;
     this.hooks.started(session, pattern);
   }
@@ -142,6 +150,16 @@ export class SessionLifecycle {
     this.lastGood = now;
     this.settings.pattern = now.input;
     this.hooks.followed(now);
+  }
+
+  /**
+   * A policy of the running session failed and the reference controller took its role over (a
+   * 'notice' event): one notice, and the badge says which role (controllerState().replaced).
+   */
+  policyReplaced(role: PolicyRole, message: string): void {
+    if (!this.replaced.includes(role)) this.replaced.push(role);
+    this.replacedWhy = message;
+    this.hooks.notice(message);
   }
 
   /** The learned policies arrived (the juggler restarts on them if asked for) or failed to. */
