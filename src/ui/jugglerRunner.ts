@@ -2,7 +2,7 @@
 // steps from a StepClock (never a frame delta into physics), then one render of the snapshot.
 import type { JugglerSession, SessionEvent, SessionStats } from '../control/session';
 import type { SceneSnapshot } from '../sim/snapshot';
-import { JugglerView, type ViewMode } from '../view/jugglerView';
+import { JugglerView, type JugglerViewOptions, type ViewMode } from '../view/jugglerView';
 import { StepClock } from './stepClock';
 
 /** Frame work times kept for the benchmark (about 10 s at 60 frames a second). */
@@ -26,6 +26,8 @@ export interface RunnerOptions {
   onFrame?: (frame: RunnerFrame) => void;
   /** A step threw (a bug or a policy failure): the runner pauses and reports it. */
   onError?: (message: string) => void;
+  /** Makes the view's renderer (default WebGL; tests pass a fake). */
+  renderer?: JugglerViewOptions['renderer'];
 }
 
 export class JugglerRunner {
@@ -52,7 +54,11 @@ export class JugglerRunner {
     private readonly canvas: HTMLCanvasElement,
     private readonly options: RunnerOptions,
   ) {
-    this.view = new JugglerView(canvas, { mode: options.mode, trails: options.trails });
+    this.view = new JugglerView(canvas, {
+      mode: options.mode,
+      trails: options.trails,
+      renderer: options.renderer,
+    });
     this.speed = options.speed;
     const fit = (): void => this.view.resize(canvas.clientWidth, canvas.clientHeight);
     fit();

@@ -28,6 +28,12 @@ const DROPPED_COLOUR = 0x9a9a9a;
 export interface JugglerViewOptions {
   mode: ViewMode;
   trails: boolean;
+  /** Makes the renderer (default: three's WebGLRenderer on the canvas; tests pass a fake). */
+  renderer?: (canvas: HTMLCanvasElement) => THREE.WebGLRenderer;
+}
+
+function webGlRenderer(canvas: HTMLCanvasElement): THREE.WebGLRenderer {
+  return new THREE.WebGLRenderer({ canvas, antialias: true });
 }
 
 export class JugglerView {
@@ -58,7 +64,7 @@ export class JugglerView {
   constructor(canvas: HTMLCanvasElement, options: JugglerViewOptions) {
     this.mode = options.mode;
     this.showTrails = options.trails;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.renderer = (options.renderer ?? webGlRenderer)(canvas);
     this.renderer.setPixelRatio(Math.min(2, globalThis.devicePixelRatio || 1));
     this.scene.background = new THREE.Color(BACKGROUND);
 
@@ -121,9 +127,15 @@ export class JugglerView {
     this.renderer.render(this.scene, camera);
   }
 
+  /**
+   * Frees the GPU objects and the WebGL context itself: renderer.dispose() alone leaves the
+   * context alive until garbage collection, and a page restarting a juggler (each attribute change
+   * of <cascade-juggler>) would pile contexts up until the browser drops the oldest.
+   */
   dispose(): void {
     this.controls.dispose();
     this.renderer.dispose();
+    this.renderer.forceContextLoss();
     this.linkGeometry.dispose();
     this.jointGeometry.dispose();
     this.ballGeometry.dispose();
