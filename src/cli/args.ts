@@ -1,4 +1,5 @@
 // A small, strict argument parser for the CLI commands: known flags only, typed values, clear errors.
+import { jsonLine } from './terminalText';
 
 export class UsageError extends Error {
   constructor(
@@ -69,5 +70,5 @@ export function parseArgs(argv: string[], spec: FlagSpec, usage: string): Parsed
 
 /** Writes one JSON object as one line on stdout (the --json contract). */
 export function printJsonLine(value: unknown): void {
-  process.stdout.write(JSON.stringify(value) + '\n');
+  process.stdout.write(jsonLine(value) + '\n');
 }

@@ -2,6 +2,7 @@
 // Contract (docs/design.md): --json prints one JSON object per line on stdout, human text on stderr;
 // bad arguments exit 2 with a usage message; no stack traces for user errors.
 import { UsageError } from './args';
+import { guardTerminalOutput } from './terminalText';
 
 interface CommandModule {
   run(argv: string[]): Promise<number>;
@@ -61,6 +62,10 @@ async function main(argv: string[]): Promise<number> {
     throw err;
   }
 }
+
+// User input is echoed in messages: its control characters are shown, not obeyed (terminalText.ts).
+guardTerminalOutput(process.stderr);
+guardTerminalOutput(process.stdout);
 
 main(process.argv.slice(2)).then(
   (code) => {

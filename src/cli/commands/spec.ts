@@ -1,7 +1,7 @@
 // `spec [--check] [--out PATH]`: writes policies/env-spec.json from the env code, or checks that
 // the committed file is current (exit 1 with what differs when it is stale).
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { parseArgs } from '../args';
+import { parseArgs, printJsonLine } from '../args';
 import { currentEnvSpec, envSpecText } from '../../env/spec';
 
 const USAGE = `usage: npm run -s cli -- spec [--check] [--out PATH] [--json]
@@ -31,7 +31,7 @@ export async function run(argv: string[]): Promise<number> {
   const spec = currentEnvSpec();
   const text = envSpecText(spec);
   const say = (line: string, obj: Record<string, unknown>) => {
-    if (flags.json) process.stdout.write(JSON.stringify(obj) + '\n');
+    if (flags.json) printJsonLine(obj);
     else process.stderr.write(line + '\n');
   };
   if (flags.check) {
