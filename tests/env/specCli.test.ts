@@ -1,5 +1,6 @@
 // `npm run -s cli -- spec` writes the env spec and `spec --check` exits 1 with a clear message
-// when the file is stale or missing (run as a separate process, as CI does).
+// when the file is stale or missing, or one line when the path cannot be written or read (run as a
+// separate process, as CI does).
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -32,5 +33,20 @@ describe('cli spec', () => {
     expect(missing.code).toBe(1);
     expect(missing.stderr).toMatch(/is missing/);
     expect(cli(['spec', 'extra']).code).toBe(2);
+  }, 60_000);
+
+  it('says in one line when the path cannot be written or read, exit 1', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cascade-spec-'));
+    const nowhere = join(dir, 'no-such-dir', 'x.json');
+    const write = cli(['spec', '--out', nowhere]);
+    expect(write.code).toBe(1);
+    expect(write.stderr).toBe(
+      `cascade spec: cannot write ${nowhere}: ENOENT: no such file or directory, open '${nowhere}'\n`,
+    );
+    const read = cli(['spec', '--check', '--out', dir]);
+    expect(read.code).toBe(1);
+    expect(read.stderr).toMatch(
+      /^cascade spec: cannot read .*: EISDIR: illegal operation on a directory, read\n$/,
+    );
   }, 60_000);
 });

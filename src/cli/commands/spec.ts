@@ -1,5 +1,6 @@
 // `spec [--check] [--out PATH]`: writes policies/env-spec.json from the env code, or checks that
-// the committed file is current (exit 1 with what differs when it is stale).
+// the committed file is current (exit 1 with what differs when it is stale). A path that cannot be
+// read or written is one line with the OS's reason, exit 1.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs, printJsonLine } from '../args';
 import { currentEnvSpec, envSpecText } from '../../env/spec';
@@ -44,7 +45,19 @@ export async function run(argv: string[]): Promise<number> {
       });
       return 1;
     }
-    const committed = readFileSync(path, 'utf8');
+    let committed: string;
+    try {
+      committed = readFileSync(path, 'utf8');
+    } catch (err) {
+      say(`cascade spec: cannot read ${path}: ${(err as Error).message}`, {
+        ok: false,
+        path,
+        reason: 'unreadable',
+        error: (err as Error).message,
+        sha256: spec.sha256,
+      });
+      return 1;
+    }
     if (committed === text) {
       say(`${path} is current (sha256 ${spec.sha256})`, { ok: true, path, sha256: spec.sha256 });
       return 0;
@@ -63,7 +76,18 @@ export async function run(argv: string[]): Promise<number> {
     );
     return 1;
   }
-  writeFileSync(path, text);
+  try {
+    writeFileSync(path, text);
+  } catch (err) {
+    say(`cascade spec: cannot write ${path}: ${(err as Error).message}`, {
+      ok: false,
+      path,
+      reason: 'unwritable',
+      error: (err as Error).message,
+      sha256: spec.sha256,
+    });
+    return 1;
+  }
   say(`wrote ${path} (sha256 ${spec.sha256})`, { ok: true, path, sha256: spec.sha256 });
   return 0;
 }
