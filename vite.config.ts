@@ -27,7 +27,8 @@ function contentType(name: string): string {
   return name.endsWith('.json') ? 'application/json' : 'application/octet-stream';
 }
 
-function policiesPlugin(policiesDir: string): Plugin {
+/** The serving plugin; exported for its unit test (tests/build/policiesPlugin.test.ts). */
+export function policiesPlugin(policiesDir: string): Plugin {
   const dir = resolve(policiesDir);
   const listFiles = (): string[] =>
     existsSync(dir)
@@ -39,7 +40,20 @@ function policiesPlugin(policiesDir: string): Plugin {
     name: 'cascade-policies',
     configureServer(server) {
       server.middlewares.use('/policies/', (req, res, next) => {
-        const name = decodeURIComponent((req.url ?? '').split('?')[0].replace(/^\//, ''));
+        const fail = (status: number, message: string): void => {
+          res.statusCode = status;
+          res.setHeader('Content-Type', 'text/plain; charset=utf-8');
+          res.end(message + '\n');
+        };
+        const raw = (req.url ?? '').split('?')[0].replace(/^\//, '');
+        let name: string;
+        try {
+          name = decodeURIComponent(raw);
+        } catch {
+          // A malformed %-escape: say so in one line (it used to reach the client as a stack trace).
+          fail(400, `bad request: /policies/${raw} is not a valid URL path (malformed %-escape)`);
+          return;
+        }
         if (name === MANIFEST_NAME) {
           res.setHeader('Content-Type', 'application/json');
           res.end(manifest());
@@ -49,7 +63,13 @@ function policiesPlugin(policiesDir: string): Plugin {
           next();
           return;
         }
-        const body = readFileSync(join(dir, name));
+        let body: Buffer;
+        try {
+          body = readFileSync(join(dir, name));
+        } catch (err) {
+          fail(500, `policies/${name} cannot be read: ${(err as Error).message}`);
+          return;
+        }
         res.setHeader('Content-Type', contentType(name));
         res.setHeader('Content-Length', String(body.length));
         res.end(body);
