@@ -1,7 +1,7 @@
 // `cli evaluate` as a process: the JSON contract on the shipped catch policy, and clear refusals
 // (bad arguments, a model trained on another env spec, a missing model).
 import { spawnSync } from 'node:child_process';
-import { copyFileSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -53,6 +53,17 @@ describe('cli evaluate', () => {
     expect(r.code).toBe(2);
     expect(r.stderr).toMatch(message);
     expect(r.stderr).not.toMatch(/at .*\.ts:\d+/);
+  });
+
+  it('says which file cannot be read, and why, without a stack trace', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'cascade-eval-'));
+    mkdirSync(join(dir, 'catch.onnx')); // there, but a folder: unreadable as a file, even for root
+    writeFileSync(join(dir, 'catch.json'), '{}');
+    const r = cli('evaluate', 'catch', '--policy-dir', dir);
+    expect(r.code).toBe(1);
+    expect(r.stderr).toBe(
+      `cascade evaluate: ${join(dir, 'catch.onnx')} cannot be read (EISDIR: illegal operation on a directory, read)\n`,
+    );
   });
 
   it('says which file is missing', () => {

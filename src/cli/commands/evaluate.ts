@@ -197,9 +197,25 @@ export async function run(argv: string[]): Promise<number> {
       );
       return 1;
     }
+  // There, but perhaps not readable (a folder, no permission): the OS's reason, not a stack trace.
+  const readOrSay = (path: string): Buffer | null => {
+    try {
+      return readFileSync(path);
+    } catch (err) {
+      process.stderr.write(
+        `cascade evaluate: ${path} cannot be read (${(err as Error).message})\n`,
+      );
+      return null;
+    }
+  };
+  const modelFile = readOrSay(modelPath);
+  const metaFile = modelFile && readOrSay(metaPath);
+  if (!modelFile || !metaFile) return 1;
+  const modelBytes = new Uint8Array(modelFile);
+  const metaText = metaFile.toString('utf8');
   let metadata: Record<string, unknown>;
   try {
-    metadata = JSON.parse(readFileSync(metaPath, 'utf8')) as Record<string, unknown>;
+    metadata = JSON.parse(metaText) as Record<string, unknown>;
   } catch (err) {
     process.stderr.write(
       `cascade evaluate: ${metaPath} is not valid JSON: ${(err as Error).message}\n`,
@@ -211,7 +227,7 @@ export async function run(argv: string[]): Promise<number> {
   try {
     policy = await createLearnedPolicy({
       role: task,
-      modelBytes: new Uint8Array(readFileSync(modelPath)),
+      modelBytes,
       metadata,
       envSpecHash: spec.sha256,
     });
