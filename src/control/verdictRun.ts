@@ -65,6 +65,19 @@ export interface JuggleReport {
   policyNotices: PolicyNotice[];
 }
 
+/**
+ * Every ball stayed up with the policies asked for: sustained, and no policy handed to the
+ * reference controller on the way (what the exit status, a sweep and a tempo grid count).
+ */
+export function sustainedAsAsked(r: JuggleReport): boolean {
+  return r.verdict === 'sustained' && r.policyNotices.length === 0;
+}
+
+/** The report's last word: the first policy replaced, if any, else the outcome (the last reason). */
+export function lastReason(r: JuggleReport): string {
+  return r.policyNotices[0]?.message ?? r.reasons.at(-1) ?? '';
+}
+
 type ReportHead = Pick<JuggleRequest, 'patterns' | 'controller' | 'options'>;
 
 function emptyReport(req: ReportHead, verdict: Verdict, reasons: string[]): JuggleReport {

@@ -105,6 +105,18 @@ describe('cli juggle', () => {
       expect(human.stderr).toMatch(
         /^3: \w+ \(learned controller; the reference controller took over the catch at \d+\.\d\d s\)\n/,
       );
+      // A tempo grid does not count the cell as sustained by the learned policies.
+      const grid = juggle(
+        ['3', '--grid-periods', '0.5', '--grid-dwells', '0.7', '--seconds', '0.5'].concat([
+          '--policies',
+          dir,
+          '--json',
+        ]),
+      );
+      expect(grid.code).toBe(1);
+      const summary = JSON.parse(grid.stdout.trim().split('\n').at(-1)!).grid;
+      expect(summary).toMatchObject({ cells: 1, withinReach: 1, sustainedWithinReach: 0 });
+      expect(summary.failures[0].reason).toMatch(/^The catch policy stopped working at /);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

@@ -11,7 +11,9 @@ import { loadPolicyFolder } from '../policyFolder';
 import { parseGridList, runTempoGrid } from './tempoGrid';
 import {
   judgeJuggle,
+  lastReason,
   notationVerdict,
+  sustainedAsAsked,
   type JuggleReport,
   type JuggleRequest,
 } from '../../control/verdictRun';
@@ -56,11 +58,6 @@ function controllerText(r: JuggleReport): string {
     (n) => `the reference controller took over the ${n.role} at ${n.timeS.toFixed(2)} s`,
   );
   return `(${[`${r.controller} controller`, ...replaced].join('; ')})`;
-}
-
-/** 0 only when every ball stayed up with the controller asked for. */
-function exitStatus(r: JuggleReport): number {
-  return r.verdict === 'sustained' && r.policyNotices.length === 0 ? 0 : 1;
 }
 
 function humanReport(r: JuggleReport): string {
@@ -226,7 +223,7 @@ export async function run(argv: string[]): Promise<number> {
   const report = await judgeJuggle({ ...request, patterns: positional, totalS: seconds });
   if (json) printJsonLine(report);
   else process.stderr.write(humanReport(report) + '\n');
-  return exitStatus(report);
+  return sustainedAsAsked(report) ? 0 : 1;
 }
 
 /** Juggles each pattern alone for `seconds`; prints per-pattern lines and a summary. */
@@ -241,13 +238,11 @@ async function runSweep(
   const t0 = performance.now();
   for (const pattern of patterns) {
     const r = await judgeJuggle({ ...request, patterns: [pattern], totalS: seconds });
-    if (r.verdict === 'sustained') sustained++;
-    else failures.push({ pattern, verdict: r.verdict, reason: r.reasons.at(-1) ?? '' });
+    const ok = sustainedAsAsked(r);
+    if (ok) sustained++;
+    else failures.push({ pattern, verdict: r.verdict, reason: lastReason(r) });
     if (json) printJsonLine(r);
-    else
-      process.stderr.write(
-        `${pattern}: ${r.verdict}${r.verdict === 'sustained' ? '' : ` - ${r.reasons.at(-1)}`}\n`,
-      );
+    else process.stderr.write(`${pattern}: ${r.verdict}${ok ? '' : ` - ${lastReason(r)}`}\n`);
   }
   const summary = {
     sweep: {

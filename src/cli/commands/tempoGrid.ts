@@ -5,7 +5,13 @@
 import { printJsonLine } from '../args';
 import { parseSiteswap } from '../../siteswap/index';
 import { BODY_REACH_MPS } from '../../control/directorTargets';
-import { judgeJuggle, speedChecks, type JuggleRequest } from '../../control/verdictRun';
+import {
+  judgeJuggle,
+  lastReason,
+  speedChecks,
+  sustainedAsAsked,
+  type JuggleRequest,
+} from '../../control/verdictRun';
 import { defaultJugglerDef } from '../../sim/index';
 
 export interface GridCell {
@@ -15,8 +21,10 @@ export interface GridCell {
   /** Every throw of the pattern needs a release speed within the body's measured reach. */
   withinReach: boolean;
   verdict: string;
+  /** Sustained with the policies asked for (none handed to the reference controller). */
+  sustained: boolean;
   drops: number;
-  /** The verdict's last reason (the first drop, when dropped). */
+  /** The verdict's last reason (the first drop, when dropped; a policy replaced, if one was). */
   reason: string;
 }
 
@@ -52,8 +60,9 @@ export async function runTempoGrid(
           dwellRatio,
           withinReach,
           verdict: r.verdict,
+          sustained: sustainedAsAsked(r),
           drops: r.drops,
-          reason: r.reasons.at(-1) ?? '',
+          reason: lastReason(r),
         };
         cells.push(cell);
         if (json) printJsonLine({ ...r, withinReach });
@@ -64,18 +73,18 @@ export async function runTempoGrid(
       }
   }
   const reachable = cells.filter((c) => c.withinReach);
-  const sustained = reachable.filter((c) => c.verdict === 'sustained');
+  const sustained = reachable.filter((c) => c.sustained);
   const summary = {
     grid: {
       cells: cells.length,
       withinReach: reachable.length,
       sustainedWithinReach: sustained.length,
       fraction: reachable.length ? sustained.length / reachable.length : 0,
-      sustainedBeyondReach: cells.filter((c) => !c.withinReach && c.verdict === 'sustained').length,
+      sustainedBeyondReach: cells.filter((c) => !c.withinReach && c.sustained).length,
       seconds,
       controller: request.controller,
       wallSeconds: (performance.now() - t0) / 1000,
-      failures: reachable.filter((c) => c.verdict !== 'sustained'),
+      failures: reachable.filter((c) => !c.sustained),
     },
   };
   if (json) printJsonLine(summary);
