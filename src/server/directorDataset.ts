@@ -142,6 +142,13 @@ async function main(argv: string[]): Promise<number> {
     const s = created.session;
     const steps = Math.round(seconds / 0.01);
     for (let i = 0; i < steps && s.faultMessage() === null; i++) await s.step();
+    // The session hands a failing policy's role to the reference controller; rows recorded on
+    // from there would not come from the learned policy's states, so stop as a throw used to.
+    const replaced = s.policyNotices()[0];
+    if (replaced) {
+      process.stderr.write(`directorDataset: ${pattern}: ${replaced.message}\n`);
+      return 1;
+    }
     const d = s.stats().drops;
     drops += d;
     if (d === 0) sustained++;
