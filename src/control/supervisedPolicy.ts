@@ -29,7 +29,7 @@ export function actionProblem(policy: Policy, actions: unknown, batch: number): 
   if (!(actions instanceof Float32Array || actions instanceof Float64Array))
     return `${policy.name} returned ${actions === null ? 'null' : typeof actions}, not an array of actions`;
   if (actions.length !== want)
-    return `${policy.name} returned ${actions.length} values for ${batch} × ${policy.actionSize}`;
+    return `${policy.name} returned ${actions.length} value${actions.length === 1 ? '' : 's'} for ${batch} × ${policy.actionSize}`;
   for (let k = 0; k < actions.length; k++)
     if (!Number.isFinite(actions[k]))
       return `${policy.name} returned ${actions[k]} as value ${k + 1} of ${want}`;

@@ -71,7 +71,7 @@ describe('a supervised policy', () => {
     for (let i = 0; i < 200; i++) await s.step();
     const byRole = Object.fromEntries(s.policyNotices().map((n) => [n.role, n.problem]));
     expect(byRole.throw).toBe('learned:throw failed: wasm aborted');
-    expect(byRole.catch).toMatch(/^learned:catch returned 1 values for \d × 3$/);
+    expect(byRole.catch).toMatch(/^learned:catch returned 1 value for \d × 3$/);
     expect(s.stats().drops).toBe(0);
   });
 
