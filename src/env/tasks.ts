@@ -48,6 +48,12 @@ export interface TaskDistribution {
   shortDwellFraction: number;
   /** Throw env: the time left of those throws, s. */
   shortDwellS: [number, number];
+  /**
+   * Throw env: probability that the wanted velocity aims into a wind (uniform within
+   * ±maxWindMps2), as the director aims into the wind it feels; 0 (the default) leaves the
+   * episodes exactly as before. Aimed into a 2 m/s² wind, a 7 wants 1.2 m/s more sideways.
+   */
+  throwWindProbability: number;
 }
 
 /** Values 1 and 3-11, the higher ones rarer, as the director's patterns use them. */
@@ -71,6 +77,7 @@ export function defaultTaskDistribution(): TaskDistribution {
     catchEndSpreadM: 0.11,
     shortDwellFraction: 0.15,
     shortDwellS: [0.1, 0.2],
+    throwWindProbability: 0,
   };
 }
 
@@ -112,6 +119,8 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   range('shortDwellS', t.shortDwellS, 0.02);
   if (!(t.shortDwellFraction >= 0 && t.shortDwellFraction <= 1))
     out.push(`task.shortDwellFraction must be in [0, 1], got ${t.shortDwellFraction}`);
+  if (!(t.throwWindProbability >= 0 && t.throwWindProbability <= 1))
+    out.push(`task.throwWindProbability must be in [0, 1], got ${t.throwWindProbability}`);
   return out;
 }
 
@@ -271,6 +280,8 @@ export interface ThrowTask {
   /** Wanted release velocity, world frame, m/s (thesis eq. 2.2-2.3 toward the catch point). */
   wantedVx: number;
   wantedVy: number;
+  /** The wind the wanted velocity aims into, m/s² (0 without; the env's ball feels none). */
+  windMps2: number;
   arm: ArmStart;
 }
 
@@ -279,6 +290,11 @@ export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
   const toArm: ArmId = rhythm.value % 2 === 1 ? 1 : 0;
   const release = armPointInWorld(def, 0, def.throwPoint);
   const dest = armPointInWorld(def, toArm, def.catchPoint);
+  // Only drawn when enabled, so that the default distribution's episodes stay as they were.
+  const wind =
+    t.throwWindProbability > 0 && rng() < t.throwWindProbability
+      ? uniform(rng, -t.maxWindMps2, t.maxWindMps2)
+      : 0;
   const v = ballisticVelocity(
     release.x,
     release.y,
@@ -286,6 +302,7 @@ export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
     dest.y,
     rhythm.airTimeS,
     def.gravityMps2,
+    wind,
   );
   const dwell = rhythm.handPeriodS * rhythm.dwellRatio;
   const f = uniform(rng, t.dwellLeftFraction[0], t.dwellLeftFraction[1]);
@@ -302,5 +319,5 @@ export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
     y: def.catchPoint.y + uniform(rng, -0.03, 0.03),
   };
   const arm = sampleArmState(rng, def, start, 0, uniform(rng, -0.6, 0.6), uniform(rng, -2.5, 0.8));
-  return { rhythm, toArm, timeLeftS, wantedVx: v.vx, wantedVy: v.vy, arm };
+  return { rhythm, toArm, timeLeftS, wantedVx: v.vx, wantedVy: v.vy, windMps2: wind, arm };
 }

@@ -38,7 +38,10 @@
  *   Later still, same episodes and default reward: the AIMED error `aimedVelocityError`, the
  *   relative error against v̄ + (p̄ − p)/T, the velocity that lands the ball on the catch point at
  *   the catch time from the actual release point p (T the air time; the juggler's landing miss is
- *   this error × ‖v̄‖ × T), and its weight `logAimedVelocity` (0 by default).
+ *   this error × ‖v̄‖ × T), and its weight `logAimedVelocity` (0 by default). Task field
+ *   `throwWindProbability` (0 by default: the same episodes): that share of wanted velocities
+ *   aims into a wind within ±maxWindMps2, as the director's throws do (the env's ball feels no
+ *   wind; only the release is judged).
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -143,6 +146,7 @@ export class ThrowEnv implements Env {
         timeLeftS: this.timeLeftS,
         wantedVx: task.wantedVx,
         wantedVy: task.wantedVy,
+        windMps2: task.windMps2,
       },
     };
   }

@@ -123,8 +123,11 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
 RECIPES: dict[str, RLSettings] = {
     # The catch learns the wind of the app's range (±3 m/s², more often than the env's default).
     "catch": RLSettings(task="catch", task_config='{"maxWindMps2": 3, "windProbability": 0.6}'),
+    # The throw learns wanted velocities aimed into the wind of the app's range (the director aims
+    # into the wind it feels; without them a 7 in a 2 m/s² wind was thrown 0.4 m/s short sideways).
     "throw": RLSettings(
         task="throw",
+        task_config='{"throwWindProbability": 0.4, "maxWindMps2": 3}',
         steps=1_000_000,
         noise="per-env",
         noise_start=0.005,
