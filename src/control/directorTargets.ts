@@ -4,11 +4,14 @@
 export const GRAVITY_MPS2 = 9.81;
 
 /**
- * Fastest release this body makes within its torque limits, m/s, as measured in the juggle with the
- * reference controller (docs/director.md): asked for 10.55 (a 10) it gave 10.4, for 11.8 (an 11)
- * 10.8, for 13.0 (a 12) 10.4. Throws that need more fall short.
+ * Fastest release this body is known to make, m/s: the best stroke a direct search over the arm's
+ * joint targets found (src/env/bodyReach.ts `reachTable()`: cross-entropy search from rest at the
+ * catch point, 0.1-0.5 s to the release, released within 10 cm of the throw point with under 2 %
+ * sideways; 11.6-14.1 m/s over its cases, 14.1 the fastest, replayed by a test). No controller
+ * decides it; the scripted reference reaches only about 10.5. A throw that needs more is beyond
+ * what this body has been shown to do.
  */
-export const BODY_REACH_MPS = 10.5;
+export const BODY_REACH_MPS = 14.1;
 
 /**
  * Velocity (m/s, world frame) that carries a ball from `releaseM` to `catchM` in `flightTimeS`

@@ -74,9 +74,9 @@ describe('reference controller in the full scene', () => {
     const mux = await judge(['[33]33'], 1);
     expect(mux.verdict).toBe('unsupported');
     expect(mux.reasons.join(' ')).toMatch(/a hand holds one ball at a time/);
-    const high = await judge(['c'], 4);
+    const high = await judge(['e'], 4);
     expect(high.reasons.join(' ')).toMatch(
-      /a 12 needs 13\.0 m\/s at release, beyond this body's reach/,
+      /a 14 needs 15\.\d m\/s at release, beyond this body's reach/,
     );
     expect(high.verdict).toBe('dropped');
     expect(high.firstDrop?.cause).toBe('too short');

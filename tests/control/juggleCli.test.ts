@@ -124,7 +124,7 @@ describe('cli juggle', () => {
 
   it('runs a tempo grid: one line per cell, reach from the release speeds, a summary', () => {
     const r = juggle(
-      ['3', 'b', '--grid-periods', '0.5', '--grid-dwells', '0.7', '--seconds', '2'].concat([
+      ['3', 'e', '--grid-periods', '0.5', '--grid-dwells', '0.7', '--seconds', '2'].concat([
         '--controller',
         'reference',
         '--json',
@@ -136,8 +136,8 @@ describe('cli juggle', () => {
       .map((l) => JSON.parse(l));
     expect(lines).toHaveLength(3);
     expect(lines[0]).toMatchObject({ patterns: ['3'], withinReach: true, verdict: 'sustained' });
-    // An 11 needs 11.8 m/s at a 0.5 s hand period: beyond the body's reach, so not counted.
-    expect(lines[1]).toMatchObject({ patterns: ['b'], withinReach: false, handPeriodS: 0.5 });
+    // A 14 needs 15.5 m/s at a 0.5 s hand period: beyond the body's reach, so not counted.
+    expect(lines[1]).toMatchObject({ patterns: ['e'], withinReach: false, handPeriodS: 0.5 });
     expect(lines[2].grid).toMatchObject({ cells: 2, withinReach: 1, sustainedWithinReach: 1 });
     expect(r.code).toBe(0);
     expect(parseGridList('0.35, 0.5,0.8')).toEqual([0.35, 0.5, 0.8]);

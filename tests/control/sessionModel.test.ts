@@ -121,13 +121,14 @@ describe('quick changes (issue 15 reproducers)', () => {
 
 describe('the ball cap', () => {
   it('refuses a ball past the body’s reach with a message, not an exception', async () => {
-    const { session: d } = kinematicStage('9');
-    expect(d.ballLimit().balls).toBe(9);
+    // Reach 14.1 m/s (the body's measured reach): a 13 needs 14.2 at a 0.5 s hand period.
+    const { session: d } = kinematicStage('c');
+    expect(d.ballLimit().balls).toBe(12);
     const r = d.addBall();
     expect(r.ok).toBe(false);
     if (!r.ok)
       expect(r.message).toMatch(
-        /^cannot add a ball: 9 balls is the most this body juggles at a 0.5 s hand period: the 10 of 10 balls needs 10\.\d m\/s at release/,
+        /^cannot add a ball: 12 balls is the most this body juggles at a 0.5 s hand period: the 13 of 13 balls needs 14\.\d m\/s at release/,
       );
   });
 

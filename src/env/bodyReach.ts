@@ -1,0 +1,204 @@
+// The body's measured reach: the fastest release the arm can make in a throw's direction within
+// a given time from the post-catch pose, found by optimising the joint targets of the stroke
+// directly (cross-entropy method over a piecewise-constant action sequence in the throw env), so
+// that no policy or controller decides it. The verdict's "beyond reach" comes from this table.
+import { defaultJugglerDef, type JugglerDef } from '../sim/def';
+import { mulberry32, normal } from '../sim/random';
+import { ThrowEnv } from './throwEnv';
+
+export interface ReachCase {
+  /** Throw value whose direction is measured (an 11 to the other hand, a 10 to the same one). */
+  value: number;
+  /** Time from the catch to the release, s (the throw env's time left at the start). */
+  timeLeftS: number;
+}
+
+export interface ReachResult extends ReachCase {
+  /** Fastest release speed found along the throw's wanted direction, m/s. */
+  reachMps: number;
+  /** Sideways part of that release relative to its speed (kept below 2 %). */
+  sidewaysFraction: number;
+  /** Episodes the search ran. */
+  episodes: number;
+  /** The stroke that made it: `segments` × 3 joint targets in [-1, 1] (replayStroke). */
+  stroke: number[];
+}
+
+export interface ReachSearch {
+  /** Piecewise-constant segments of the action sequence. */
+  segments: number;
+  population: number;
+  elites: number;
+  iterations: number;
+  seed: number;
+}
+
+export const DEFAULT_REACH_SEARCH: ReachSearch = {
+  segments: 6,
+  population: 64,
+  elites: 8,
+  iterations: 40,
+  seed: 1,
+};
+
+/** Releases counted: within this distance of the throw point, m (the RL throw's are 3-5 cm off). */
+export const MAX_RELEASE_OFFSET_M = 0.1;
+
+/** Strokes counted: sideways speed below this share of the speed along the wanted direction. */
+export const MAX_SIDEWAYS = 0.02;
+
+/** A sideways error this large (relative) costs as much as the speed it comes with. */
+const SIDEWAYS_WEIGHT = 3;
+
+/**
+ * The fastest stroke `reachTable()` found (2026-12-15, docs/RESULTS.md "Physics"): an 11's
+ * direction, 0.2 s from the catch, released 14.10 m/s along it, 1.7 % sideways, 9.96 cm from the
+ * throw point. BODY_REACH_MPS (src/control/directorTargets.ts) is this speed; the test
+ * tests/env/bodyReach.test.ts replays the stroke, so the figure cannot outlive the body it was
+ * measured on.
+ */
+export const REACH_WITNESS = {
+  value: 11,
+  timeLeftS: 0.2,
+  segments: 6,
+  stroke: [
+    -0.9084, 0.5224, 0.2984, 0.548, -0.2458, -0.0371, 0.7312, 0.1262, -0.3645, 0.7129, -1.2571,
+    -0.4554, 0.1545, 0.8422, -0.34, -1.4983, 1.1632, 1.031,
+  ],
+} as const;
+
+function reachEnv(c: ReachCase, def: JugglerDef): ThrowEnv {
+  return new ThrowEnv({
+    def,
+    task: {
+      values: [c.value],
+      handPeriodS: [0.5, 0.5],
+      // The time left is the dwell: dwell ratio = time left / hand period.
+      dwellRatio: [c.timeLeftS / 0.5, c.timeLeftS / 0.5],
+      dwellRatioValue1: [c.timeLeftS / 0.5, c.timeLeftS / 0.5],
+      dwellLeftFraction: [1, 1],
+      shortDwellFraction: 0,
+      catchEndSpreadM: 0,
+    },
+    rewards: { effort: 0 },
+  });
+}
+
+export interface StrokeOutcome {
+  /** Release speed along the wanted direction, m/s (0 when it does not count). */
+  speed: number;
+  /** Sideways speed relative to `speed`. */
+  sideways: number;
+  /** Release point's distance from the throw point, m. */
+  offsetM: number;
+  /** What the search maximises: speed less the sideways part, a far release penalised. */
+  score: number;
+}
+
+/** Runs one stroke (piecewise-constant joint targets, `segments` × 3) in the reach env. */
+export function replayStroke(
+  env: ThrowEnv,
+  c: ReachCase,
+  stroke: ArrayLike<number>,
+  segments: number,
+): StrokeOutcome {
+  const none = { speed: 0, sideways: 1, offsetM: Infinity, score: -Infinity };
+  const def = env.def;
+  const steps = Math.max(1, Math.round(c.timeLeftS / def.controlDtS));
+  const action = new Float32Array(3);
+  env.reset({ seed: 7 });
+  const task = env.episode!;
+  const wx = task.wantedVx;
+  const wy = task.wantedVy;
+  const n = Math.hypot(wx, wy);
+  for (let k = 0; k < steps; k++) {
+    const seg = Math.min(segments - 1, Math.floor((k * segments) / steps));
+    for (let j = 0; j < 3; j++) action[j] = Math.max(-1, Math.min(1, stroke[seg * 3 + j]));
+    const r = env.step(action);
+    if (!r.terminated) continue;
+    if (!r.info.released) return none;
+    const vx = Number(r.info.releaseVx);
+    const vy = Number(r.info.releaseVy);
+    const along = (vx * wx + vy * wy) / n;
+    const side = Math.abs(vx * wy - vy * wx) / n;
+    const offsetM = Number(r.info.positionErrorM);
+    const score = along - SIDEWAYS_WEIGHT * side;
+    // A release far from the throw point is no throw of this pattern: it does not count.
+    if (offsetM > MAX_RELEASE_OFFSET_M)
+      return { speed: 0, sideways: 1, offsetM, score: score - 100 * offsetM };
+    return { speed: along, sideways: side / Math.max(1e-9, along), offsetM, score };
+  }
+  return none;
+}
+
+/** Best release speed along the wanted direction of `c`, from rest at the catch point. */
+export function measureReach(
+  c: ReachCase,
+  search: ReachSearch = DEFAULT_REACH_SEARCH,
+  def: JugglerDef = defaultJugglerDef(),
+): ReachResult {
+  const env = reachEnv(c, def);
+  const dims = search.segments * 3;
+  const rng = mulberry32(search.seed);
+  const mean = new Float64Array(dims);
+  const sigma = new Float64Array(dims).fill(0.6);
+  let best = { speed: 0, sideways: 1, stroke: [] as number[] };
+  let episodes = 0;
+  const pop = Array.from({ length: search.population }, () => new Float64Array(dims));
+  for (let it = 0; it < search.iterations; it++) {
+    const scored = pop.map((p) => {
+      for (let d = 0; d < dims; d++) p[d] = mean[d] + sigma[d] * normal(rng);
+      const r = replayStroke(env, c, p, search.segments);
+      episodes++;
+      if (r.sideways < MAX_SIDEWAYS && r.speed > best.speed)
+        best = { speed: r.speed, sideways: r.sideways, stroke: Array.from(p) };
+      return { p: Float64Array.from(p), score: r.score };
+    });
+    scored.sort((a, b) => b.score - a.score);
+    const elite = scored.slice(0, search.elites);
+    for (let d = 0; d < dims; d++) {
+      let m = 0;
+      for (const e of elite) m += e.p[d];
+      m /= elite.length;
+      let v = 0;
+      for (const e of elite) v += (e.p[d] - m) ** 2;
+      mean[d] = m;
+      sigma[d] = Math.max(0.02, Math.sqrt(v / elite.length));
+    }
+  }
+  return {
+    ...c,
+    reachMps: best.speed,
+    sidewaysFraction: best.sideways,
+    episodes,
+    stroke: best.stroke,
+  };
+}
+
+/** Replays a stored stroke of a reach case (the witness of a figure). */
+export function strokeOutcome(
+  c: ReachCase,
+  stroke: ArrayLike<number>,
+  segments: number,
+  def: JugglerDef = defaultJugglerDef(),
+): StrokeOutcome {
+  return replayStroke(reachEnv(c, def), c, stroke, segments);
+}
+
+/**
+ * The measurement behind BODY_REACH_MPS: every case of `timesLeftS` × an 11 to the other hand and
+ * a 10 to the same one, the best of `seeds` searches each, and the fastest stroke of all.
+ */
+export function reachTable(
+  timesLeftS: number[] = [0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
+  seeds: number[] = [1, 2, 3, 4],
+  search: Omit<ReachSearch, 'seed'> = { segments: 6, population: 128, elites: 12, iterations: 60 },
+): { rows: ReachResult[]; fastest: ReachResult } {
+  const rows: ReachResult[] = [];
+  for (const timeLeftS of timesLeftS)
+    for (const value of [11, 10]) {
+      const runs = seeds.map((seed) => measureReach({ value, timeLeftS }, { ...search, seed }));
+      rows.push(runs.reduce((a, b) => (b.reachMps > a.reachMps ? b : a)));
+    }
+  return { rows, fastest: rows.reduce((a, b) => (b.reachMps > a.reachMps ? b : a)) };
+}
