@@ -1,12 +1,13 @@
-// Policy loading in the page: a missing or corrupt policy file gives a clear message and the app
-// keeps juggling on the reference controller, with the badge saying so. Files are substituted with
-// Playwright routes, so this runs whether or not trained policies are committed.
+// Policy loading in the page: a missing, corrupt or mismatched policy file gives a clear message
+// and the app keeps juggling on the reference controller, with the badge saying so; a policy that
+// fails while juggling hands its role to the reference. Files are substituted with Playwright
+// routes, so this runs whether or not trained policies are committed.
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
 import { currentEnvSpec } from '../../src/env/spec';
-import { fixtureMetadata, linearTanhModel } from './onnxFixture';
+import { fixtureMetadata, linearTanhModel, nanModel } from './onnxFixture';
 import { openBrowser, waitFrames, type BrowserSession } from './harness';
 
 let b: BrowserSession;
@@ -125,6 +126,62 @@ describe('policy loading', () => {
     const t1 = (await page.evaluate(() => (globalThis as unknown as Dbg).cascadeDebug.stats()))!
       .simSeconds;
     expect(t1).toBeGreaterThan(t0);
+    expect(b.errors.slice(errorsBefore)).toEqual([]);
+    await page.close();
+  });
+
+  it('a throw model served as catch.onnx is refused with both shapes', async () => {
+    const hash = currentEnvSpec().sha256;
+    const page = await openWith({
+      'catch.json': metadata('catch', hash),
+      'throw.json': metadata('throw', hash),
+      'catch.onnx': Buffer.from(linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2)),
+      'throw.onnx': Buffer.from(linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2)),
+    });
+    const { badge, notices } = await badgeAndNotices(page);
+    expect(badge).toBe('reference controller (learned policies unavailable)');
+    expect(notices).toContain(
+      `policies/catch.onnx could not be used: catch policy: the model's input obs is [batch, ${THROW_OBS_SIZE}]`,
+    );
+    await page.close();
+  });
+
+  it('metadata for the other role is refused, and says which role', async () => {
+    const hash = currentEnvSpec().sha256;
+    const page = await openWith({
+      'catch.json': JSON.stringify({ ...fixtureMetadata('catch', hash), role: 'throw' }),
+      'throw.json': metadata('throw', hash),
+      'catch.onnx': Buffer.from(linearTanhModel(CATCH_OBS_SIZE, ACTION_SIZE, 1)),
+      'throw.onnx': Buffer.from(linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2)),
+    });
+    const { notices } = await badgeAndNotices(page);
+    expect(notices).toContain('the metadata is for the "throw" role, expected "catch"');
+    await page.close();
+  });
+
+  it('a catch policy answering NaN hands the catch to the reference, and juggling goes on', async () => {
+    const hash = currentEnvSpec().sha256;
+    const errorsBefore = b.errors.length;
+    const page = await openWith({
+      'catch.json': metadata('catch', hash),
+      'throw.json': metadata('throw', hash),
+      'catch.onnx': Buffer.from(nanModel(CATCH_OBS_SIZE, ACTION_SIZE)),
+      'throw.onnx': Buffer.from(linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2)),
+    });
+    const badge = page.locator('#controller-badge');
+    await expect
+      .poll(() => badge.textContent(), { timeout: 30_000 })
+      .toBe('learned policies, reference catch (the learned catch failed)');
+    await expect(badge.getAttribute('data-replaced')).resolves.toBe('catch');
+    await expect(page.locator('#notices').textContent()).resolves.toMatch(
+      /The catch policy stopped working at .*reference controller catches from now on/,
+    );
+    type Dbg = { cascadeDebug: { stats(): { simSeconds: number } | null } };
+    const simSeconds = async (): Promise<number> =>
+      (await page.evaluate(() => (globalThis as unknown as Dbg).cascadeDebug.stats()))!.simSeconds;
+    const t0 = await simSeconds();
+    await waitFrames(page, 20);
+    expect(await simSeconds()).toBeGreaterThan(t0);
     expect(b.errors.slice(errorsBefore)).toEqual([]);
     await page.close();
   });
