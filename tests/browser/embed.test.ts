@@ -1,5 +1,6 @@
 // The embed page, its iframe snippet in a plain page, and the <cascade-juggler> element built by
-// `npm run build:lib`, each rendering the juggler in Chromium.
+// `npm run build:lib`, each rendering the juggler in Chromium: `policies=` alone, a catch policy
+// answering NaN, and many restarts of one element (each a new WebGL context).
 import { execFileSync } from 'node:child_process';
 import {
   createReadStream,
@@ -12,10 +13,11 @@ import {
 import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize } from 'node:path';
+import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
-import { fixtureMetadata, linearTanhModel } from './onnxFixture';
+import { fixtureMetadata, linearTanhModel, nanModel } from './onnxFixture';
 import {
   debugSnapshot,
   freePort,
@@ -72,6 +74,41 @@ beforeAll(async () => {
     );
     writeFileSync(join(libDir, 'policies', `${role}.json`), JSON.stringify(fixtureMetadata(role)));
   }
+  // The same folder with a catch model that loads but answers NaN to every observation.
+  mkdirSync(join(libDir, 'policies-nan'));
+  for (const role of ['catch', 'throw'] as const)
+    writeFileSync(
+      join(libDir, 'policies-nan', `${role}.json`),
+      JSON.stringify(fixtureMetadata(role)),
+    );
+  writeFileSync(join(libDir, 'policies-nan', 'catch.onnx'), nanModel(CATCH_OBS_SIZE, ACTION_SIZE));
+  writeFileSync(
+    join(libDir, 'policies-nan', 'throw.onnx'),
+    linearTanhModel(THROW_OBS_SIZE, ACTION_SIZE, 2),
+  );
+  // Pages with one or two elements each, for the tests below.
+  const elementPage = (name: string, elements: string): void =>
+    writeFileSync(
+      join(libDir, name),
+      `<!doctype html><html><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>${name}</title></head><body>
+<script type="module" src="./dist-lib/cascade-juggler.js"></script>
+${elements}
+</body></html>`,
+    );
+  const small = 'style="width:240px;height:180px"';
+  elementPage(
+    'policies-alone.html',
+    `<cascade-juggler pattern="3" view="2d" policies="./policies/" ${small}></cascade-juggler>`,
+  );
+  elementPage(
+    'nan-catch.html',
+    `<cascade-juggler pattern="3" view="2d" controller="learned" policies="./policies-nan/" ${small}></cascade-juggler>`,
+  );
+  elementPage(
+    'restarts.html',
+    `<cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>
+<cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>`,
+  );
   // A plain HTML page as on a docs site: the README's snippet, nothing else.
   writeFileSync(
     join(libDir, 'index.html'),
@@ -210,4 +247,87 @@ describe('embedding', () => {
     expect(b.errors.slice(errorsBefore)).toEqual([]);
     await page.close();
   });
+
+  it('<cascade-juggler policies=...> alone runs the learned controller', async () => {
+    const page = await b.context.newPage();
+    await page.goto(`${docsUrl}policies-alone.html`);
+    await expect.poll(() => shadowText(page, 0, '.badge'), { timeout: 30_000 }).toBe('learned');
+    await page.close();
+  });
+
+  it('<cascade-juggler> with a catch policy answering NaN: reference catch, and says why', async () => {
+    const page = await b.context.newPage();
+    const errorsBefore = b.errors.length;
+    await page.goto(`${docsUrl}nan-catch.html`);
+    await expect
+      .poll(() => shadowText(page, 0, '.badge'), { timeout: 30_000 })
+      .toBe('learned (reference catch)');
+    expect(await shadowText(page, 0, '.notice')).toMatch(
+      /^The catch policy stopped working at \d+\.\d\d s \(learned:catch: the model produced NaN for action \d+\); the reference controller catches from now on\.$/,
+    );
+    // It goes on juggling on the reference catch.
+    await waitElementFrames(page, 0, 10);
+    expect(b.errors.slice(errorsBefore)).toEqual([]);
+    await page.close();
+  });
+
+  it('restarting one element 20 times leaves the other drawing (WebGL contexts released)', async () => {
+    const page = await b.context.newPage();
+    const warnings: string[] = [];
+    page.on('console', (m) => {
+      if (m.text().includes('Too many active WebGL contexts')) warnings.push(m.text());
+    });
+    const errorsBefore = b.errors.length;
+    await page.goto(`${docsUrl}restarts.html`);
+    await waitElementFrames(page, 0, 5);
+    await waitElementFrames(page, 1, 5);
+    // Chromium keeps at most 16 live WebGL contexts and drops the oldest (the first element's)
+    // beyond that; each restart makes a fresh canvas and context.
+    await page.evaluate(async () => {
+      const el = document.querySelectorAll('cascade-juggler')[1];
+      for (let k = 0; k < 20; k++) {
+        el.setAttribute('pattern', k % 2 === 0 ? '441' : '3');
+        await new Promise((ok) => requestAnimationFrame(ok));
+        await new Promise((ok) => requestAnimationFrame(ok));
+      }
+    });
+    await waitElementFrames(page, 0, 10);
+    await waitElementFrames(page, 1, 5);
+    const lost = await page.evaluate(() =>
+      [...document.querySelectorAll('cascade-juggler')].map(
+        (e) => e.shadowRoot?.querySelector('canvas')?.getContext('webgl2')?.isContextLost() ?? null,
+      ),
+    );
+    expect(lost).toEqual([false, false]);
+    const png = await page.locator('cascade-juggler').first().screenshot();
+    expect(pixelSummary(decodePng(png)).nonBackgroundFraction).toBeGreaterThan(0.02);
+    expect(warnings).toEqual([]);
+    expect(b.errors.slice(errorsBefore)).toEqual([]);
+    await page.close();
+  });
 });
+
+/** The text of `selector` in the shadow root of the page's `index`-th <cascade-juggler>. */
+async function shadowText(page: Page, index: number, selector: string): Promise<string> {
+  return page.evaluate(
+    ([i, sel]) =>
+      document.querySelectorAll('cascade-juggler')[i]?.shadowRoot?.querySelector(sel)
+        ?.textContent ?? '',
+    [index, selector] as const,
+  );
+}
+
+/** Wait until the page's `index`-th <cascade-juggler> has drawn `n` more frames than now. */
+async function waitElementFrames(page: Page, index: number, n: number): Promise<void> {
+  const frames = (i: number): number =>
+    (document.querySelectorAll('cascade-juggler')[i] as unknown as { frames?: number } | undefined)
+      ?.frames ?? 0;
+  const start = await page.evaluate(frames, index);
+  await page.waitForFunction(
+    ([i, target]) =>
+      ((document.querySelectorAll('cascade-juggler')[i] as unknown as { frames?: number })
+        ?.frames ?? 0) >= target,
+    [index, start + n] as const,
+    { timeout: 30_000 },
+  );
+}
