@@ -1,5 +1,6 @@
 // `npm start` works: the Vite dev server (same config) serves the app, its CSP admits the dev
-// client, the policies middleware answers, and the juggler animates with no console errors.
+// client, the policies middleware answers (a malformed URL with one line), and the juggler
+// animates with no console errors.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -72,4 +73,14 @@ it('the dev server (npm start) serves an animating app and the policies manifest
     .not.toBe('loading…');
   expect(errors).toEqual([]);
   await page.close();
+});
+
+it('a malformed /policies/ URL gets a 400 and one line, not a stack trace', async () => {
+  const response = await fetch(`${base}policies/catch%E0%A4%A.onnx`);
+  expect(response.status).toBe(400);
+  const body = await response.text();
+  expect(body).toBe(
+    'bad request: /policies/catch%E0%A4%A.onnx is not a valid URL path (malformed %-escape)\n',
+  );
+  expect(body).not.toMatch(/^\s+at /m);
 });
