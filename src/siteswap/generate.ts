@@ -129,6 +129,7 @@ export function searchSequences(
   period: number,
   visit: (values: number[]) => boolean | void,
   budget: Pick<GenerateOptions, 'maxNodes' | 'deadline'> = {},
+  firstIsLargest = false,
 ): SearchResult {
   const target = balls * period;
   const values = new Array<number>(period).fill(0);
@@ -163,9 +164,15 @@ export function searchSequences(
       }
       return;
     }
+    // With firstIsLargest no later throw may exceed the first (a greatest rotation starts with
+    // its largest throw), which caps what the remaining throws can add.
+    const cap = firstIsLargest && i > 0 ? Math.min(maxThrow, values[0]) : maxThrow;
     // Prune: the remaining throws must be able to make up the sum exactly.
-    if (sum > target || sum + left * maxThrow < target) return;
-    for (let v = 0; v <= maxThrow && !stop; v++) {
+    if (sum > target || sum + left * cap < target) return;
+    // Prune: the slot of the position just passed, if still free, can only be reached from the
+    // end of the period by wrapping round, by a throw of at most `cap`.
+    if (i > 0 && !taken[i - 1] && i - 1 >= cap) return;
+    for (let v = 0; v <= cap && !stop; v++) {
       if (v === 33) continue;
       const slot = (i + v) % period;
       if (taken[slot]) continue;
@@ -240,6 +247,9 @@ export function searchPatterns(
       return true;
     },
     options,
+    // De-duplicated, only greatest rotations are kept: search only sequences that start with their
+    // largest throw (the same patterns in the same order, found without walking the rest first).
+    !distinct,
   );
   return { count: n, nodes: search.nodes, stopped: search.stopped };
 }

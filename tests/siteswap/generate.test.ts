@@ -106,15 +106,24 @@ describe('limits that limit (issue 15)', () => {
   it('a node budget returns the first patterns of the listing and says it stopped', () => {
     const all = generatePatterns(options).map((p) => p.text);
     const found: string[] = [];
-    const r = searchPatterns({ ...options, maxNodes: 3500 }, (p) => {
+    const r = searchPatterns({ ...options, maxNodes: 600 }, (p) => {
       found.push(p.text);
     });
     expect(r.stopped).toBe('nodes');
-    expect(r.nodes).toBe(3500);
+    expect(r.nodes).toBe(600);
     expect(found.length).toBeGreaterThan(0);
     expect(found.length).toBeLessThan(all.length);
     expect(found).toEqual(all.slice(0, found.length));
     expect(searchPatterns(options, () => true)).toMatchObject({ count: all.length, stopped: null });
+  });
+
+  it('finds the first patterns of a long period at once (only greatest rotations are walked)', () => {
+    // Before, the de-duplicated search walked every sequence in lexicographic order and kept only
+    // greatest rotations, which start with their largest throw and so come late: 0 of 2 patterns
+    // of period 16 in 200 million nodes.
+    const r = searchPatterns({ balls: 3, maxThrow: 35, period: 16, limit: 2 }, () => true);
+    expect(r).toMatchObject({ count: 2, stopped: 'limit' });
+    expect(r.nodes).toBeLessThan(5_000_000);
   });
 
   it('a deadline stops a search that would run for minutes', () => {
