@@ -172,11 +172,13 @@ describe('embedding', () => {
     const page = await b.context.newPage();
     await page.goto(`${b.baseUrl}embed.html?pattern=%5B54%5D&view=2d`);
     await page.waitForFunction(() => 'cascadeDebug' in globalThis);
-    await waitFrames(page, 5);
+    // The balls after the first are fed in over the first beats: wait for all 3 on stage.
+    await expect
+      .poll(async () => (await debugSnapshot(page))?.ballCount, { timeout: 10_000 })
+      .toBe(3);
     const a = await debugSnapshot(page);
     await waitFrames(page, 20);
     const c = await debugSnapshot(page);
-    expect(a!.ballCount).toBe(3);
     expect(c!.timeS).toBeGreaterThan(a!.timeS);
     await expect(page.locator('#embed-pattern').textContent()).resolves.toBe('3');
     const notices = await page.locator('#notices').textContent();
