@@ -131,6 +131,24 @@ function emptyError() {
   return { sum: 0, n: 0, max: 0 };
 }
 
+function addError(e: { sum: number; n: number; max: number }, x: number): void {
+  e.sum += x;
+  e.n++;
+  e.max = Math.max(e.max, x);
+}
+
+/** |v − target| / |wanted|: a release velocity's error relative to the wanted speed. */
+function relativeError(
+  v: readonly [number, number],
+  target: readonly [number, number],
+  wanted: readonly [number, number],
+): number {
+  return (
+    Math.hypot(v[0] - target[0], v[1] - target[1]) /
+    Math.max(1e-6, Math.hypot(wanted[0], wanted[1]))
+  );
+}
+
 export class Director implements JugglerSession {
   private readonly world: DirectorWorld;
   private readonly policies: { catch: Policy; throw: Policy };
@@ -363,19 +381,9 @@ export class Director implements JugglerSession {
       book.last = record;
     }
     this.throws++;
-    const err =
-      Math.hypot(r.velocityMps[0] - wanted[0], r.velocityMps[1] - wanted[1]) /
-      Math.max(1e-6, Math.hypot(wanted[0], wanted[1]));
-    this.throwError.sum += err;
-    this.throwError.n++;
-    this.throwError.max = Math.max(this.throwError.max, err);
+    addError(this.throwError, relativeError(r.velocityMps, wanted, wanted));
     const aim = this.aimedVelocity(e, r.positionM, flightTimeS);
-    const aimedErr =
-      Math.hypot(r.velocityMps[0] - aim[0], r.velocityMps[1] - aim[1]) /
-      Math.max(1e-6, Math.hypot(wanted[0], wanted[1]));
-    this.throwAimedError.sum += aimedErr;
-    this.throwAimedError.n++;
-    this.throwAimedError.max = Math.max(this.throwAimedError.max, aimedErr);
+    addError(this.throwAimedError, relativeError(r.velocityMps, aim, wanted));
     this.emit({
       timeS: now,
       kind: 'throw',
@@ -490,9 +498,7 @@ export class Director implements JugglerSession {
         const hand = ev.arm;
         this.catches++;
         const err = Math.abs(ev.y - this.world.catchPointM(hand)[1]);
-        this.catchError.sum += err;
-        this.catchError.n++;
-        this.catchError.max = Math.max(this.catchError.max, err);
+        addError(this.catchError, err);
         if (book) {
           book.status = 'held';
           book.hand = hand;

@@ -108,6 +108,11 @@ export function mlpModel(
   for (const i of inits) graph.msg(5, i);
   graph.msg(11, valueInfo('obs', ['batch', obsSize]));
   graph.msg(12, valueInfo('action', ['batch', actionSize]));
+  return modelBytes(graph);
+}
+
+/** A graph wrapped as an ONNX model (ir_version 8, opset 17). */
+function modelBytes(graph: Pb): Uint8Array {
   return new Pb()
     .int(1, 8) // ir_version 8
     .str(2, 'cascade-browser-test')
@@ -130,12 +135,7 @@ export function nanModel(obsSize: number, actionSize: number): Uint8Array {
   graph.msg(5, initializer('b0', [actionSize], new Float32Array(actionSize).fill(-1)));
   graph.msg(11, valueInfo('obs', ['batch', obsSize]));
   graph.msg(12, valueInfo('action', ['batch', actionSize]));
-  return new Pb()
-    .int(1, 8) // ir_version 8
-    .str(2, 'cascade-browser-test')
-    .msg(7, graph)
-    .msg(8, new Pb().str(1, '').int(2, 17)) // opset 17
-    .done();
+  return modelBytes(graph);
 }
 
 /** ONNX bytes of `action = tanh(obs · W)` (the smallest loadable actor). */
