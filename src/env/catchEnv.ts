@@ -25,7 +25,8 @@
  * ## Reward (thesis eq. 3.2-3.4, Table 1 weights; src/env/rewards.ts)
  * every step: −w1·Σ_j|ω_t − ω_{t−1}| (− w_intercept·|palm − intercept|, off by default);
  * at the end: +w2·R_catch, R_catch = −1 on a miss, −min(1, |p̄_y − p_y|) on a catch (p̄_y: the
- * catching line, the def's catch point height; p_y: the palm height at the catch).
+ * catching line, the def's catch point height; p_y: the palm height at the catch); on a catch
+ * also −w_height·|p̄_y − p_y| and −w_handover·d/(1 + d) (both off by default; see rewards.ts).
  *
  * ## Termination vs truncation
  * terminated: the ball is caught, or it is out of reach (below the arm's reach and falling,
@@ -37,6 +38,8 @@
  * catch-v2: an episode truncated at `maxSteps` without a catch pays the miss (−w2), as a ball
  *   that left the arm's reach does; new weight `height` (−w·|p̄_y − p_y| on a catch, default 0).
  *   Unknown config keys and non-numeric weights are refused.
+ * catch-v3: new weight `handover` (−w·d/(1 + d) on a catch, d the arm's distance from the throw
+ *   env's start distribution: src/env/handover.ts; default 0) and info `handoverDistance`.
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -48,6 +51,7 @@ import { descendingCrossing } from './intercept';
 import { buildCatchObservation, CATCH_OBS_SIZE } from './observations';
 import { defaultCatchRewardWeights, effortCost, type CatchRewardWeights } from './rewards';
 import { envConfigProblems } from './configCheck';
+import { handoverCost, handoverDistance, handoverStateOfObservation } from './handover';
 import {
   resolveTaskDistribution,
   sampleCatchTask,
@@ -57,7 +61,7 @@ import {
 } from './tasks';
 import type { Env, EnvResetOptions, EnvStepResult } from './types';
 
-export const CATCH_ENV_VERSION = 'catch-v2';
+export const CATCH_ENV_VERSION = 'catch-v3';
 
 /** A ball this far below the shoulder (m) is out of the arm's reach (palm reach is 0.66 m). */
 const OUT_OF_REACH_BELOW_M = -0.75;
@@ -206,6 +210,12 @@ export class CatchEnv implements Env {
     info.steps = this.steps;
     const obs = new Float32Array(this.obsSize);
     buildCatchObservation(w, 0, this.ball, obs);
+    if (info.caught === true) {
+      // The throw policy starts from this very state (its observation has the same head).
+      const d = handoverDistance(handoverStateOfObservation(obs), this.task);
+      reward -= this.weights.handover * handoverCost(d);
+      info.handoverDistance = d;
+    }
     return { obs, reward, terminated, truncated, info };
   }
 

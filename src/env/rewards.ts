@@ -18,6 +18,12 @@ export interface CatchRewardWeights {
    * by 0.02 against 1 for a miss). Thesis: 0 (off).
    */
   height: number;
+  /**
+   * Weight of the handover cost on a catch: −w·d/(1 + d), d how far the arm's state at the catch
+   * lies outside the throw env's start distribution (hand angle, palm velocity, wrist spin:
+   * src/env/handover.ts). The throw policy takes the arm where the catch leaves it. Thesis: 0 (off).
+   */
+  handover: number;
 }
 
 /** Throw reward R = w3·R_effort + w4·R_position + w5·R_velocity. */
@@ -58,7 +64,7 @@ export const RELATIVE_ERROR_SCALE = 0.02;
 export const POSITION_ERROR_SCALE_M = 0.02;
 
 export function defaultCatchRewardWeights(): CatchRewardWeights {
-  return { effort: 0.12, catch: 1.0, intercept: 0, height: 0 };
+  return { effort: 0.12, catch: 1.0, intercept: 0, height: 0, handover: 0 };
 }
 
 export function defaultThrowRewardWeights(): ThrowRewardWeights {

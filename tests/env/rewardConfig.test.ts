@@ -1,4 +1,4 @@
-// The reinforcement-learning reward terms (catch height, throw log-velocity), the miss paid on a
+// The reinforcement-learning reward terms (catch height and handover, throw log-velocity), the miss paid on a
 // truncated catch episode (catch-v2), and env configs that name unknown keys or non-numbers.
 import { describe, expect, it } from 'vitest';
 import { CatchEnv, ThrowEnv, createEnv } from '../../src/env';
@@ -28,7 +28,7 @@ function episode(env: CatchEnv | ThrowEnv, seed: number, act = true) {
 describe('reward config', () => {
   it('refuses unknown keys and non-numbers, naming them', () => {
     expect(() => new CatchEnv({ rewards: { efort: 0 } as never })).toThrow(
-      /rewards\.efort is not a reward weight \(known: effort, catch, intercept, height\)/,
+      /rewards\.efort is not a reward weight \(known: effort, catch, intercept, height, handover\)/,
     );
     expect(() => new ThrowEnv({ rewards: { velocity: 'x' } as never })).toThrow(
       /rewards\.velocity must be a finite number, got "x"/,
@@ -52,6 +52,21 @@ describe('reward config', () => {
       return;
     }
     throw new Error('no catch in five reference episodes');
+  });
+
+  it('handover adds −w·d/(1 + d) to a catch, d its distance from the throw starts', () => {
+    let positive = 0;
+    for (const seed of [1, 2, 3, 4, 5, 6, 7, 8]) {
+      const plain = episode(new CatchEnv({ rewards: { effort: 0 } }), seed);
+      const handed = episode(new CatchEnv({ rewards: { effort: 0, handover: 0.5 } }), seed);
+      if (plain.info.caught !== true) continue;
+      const d = Number(plain.info.handoverDistance);
+      expect(d).toBeGreaterThanOrEqual(0);
+      if (d > 0) positive++;
+      expect(handed.total).toBeCloseTo(plain.total - (0.5 * d) / (1 + d), 5);
+    }
+    // The reference catch ends some strokes outside the box: the term is not always zero.
+    expect(positive).toBeGreaterThan(0);
   });
 
   it('a catch episode truncated at the time limit pays the miss', () => {
