@@ -25,6 +25,10 @@ const COMMANDS: Record<string, { summary: string; load: () => Promise<CommandMod
     summary: 'run the physics juggler headless and judge it',
     load: () => import('./commands/juggle'),
   },
+  feasibility: {
+    summary: 'robustness margin against execution noise, and the tempo map',
+    load: () => import('./commands/feasibility'),
+  },
   bench: { summary: 'speed benchmarks', load: () => import('./commands/bench') },
   spec: { summary: 'write or check policies/env-spec.json', load: () => import('./commands/spec') },
   evaluate: {

@@ -36,6 +36,8 @@ export interface DropDiagnosis {
   flightErrorS: number | null;
   /** Predicted minus planned horizontal landing point, m (positive = towards +x). */
   landingErrorM: number | null;
+  /** The value of the throw that dropped (null when the ball was fed in or never thrown). */
+  throwValue: number | null;
   message: string;
 }
 
@@ -66,8 +68,10 @@ export function diagnoseDrop(
       cause: 'not thrown',
       flightErrorS: null,
       landingErrorM: null,
+      throwValue: null,
       message: `${at} fell before any throw (it left a hand without being released by the director)`,
     };
+  const throwValue = last.fed ? null : last.value;
   const what = last.fed
     ? `fed in to the ${handName(last.dest)} hand for beat ${last.beat + last.value}`
     : `the ${last.value} thrown by the ${handName(last.hand)} hand at beat ${last.beat} (${fmt(last.releaseTimeS)} s) to the ${handName(last.dest)} hand`;
@@ -85,6 +89,7 @@ export function diagnoseDrop(
       cause: 'too short',
       flightErrorS: null,
       landingErrorM: null,
+      throwValue,
       message: `${at}, ${what}: too short, it never rose to the catch height${velocities}`,
     };
   const [xCross] = ballisticPositionM(
@@ -115,5 +120,5 @@ export function diagnoseDrop(
     cause === 'missed catch'
       ? `${at}, ${what}: missed catch, the throw was on target (${error}) but the ${handName(last.dest)} hand did not catch it`
       : `${at}, ${what}: ${cause}, ${error}${velocities}`;
-  return { cause, flightErrorS: dt, landingErrorM: dx, message };
+  return { cause, flightErrorS: dt, landingErrorM: dx, throwValue, message };
 }

@@ -36,6 +36,11 @@ export interface JuggleRequest {
   /** Wall clock in ms (performance.now in Node and browsers); injected to keep the core lib-free. */
   nowMs: () => number;
   reachMps?: number;
+  /**
+   * Stop at the first drop instead of juggling on (what a margin or a tempo cell needs to know;
+   * a failing run then costs only the time to its drop).
+   */
+  stopAtFirstDrop?: boolean;
 }
 
 export interface JuggleReport {
@@ -53,7 +58,7 @@ export interface JuggleReport {
   realtimeFactor: number;
   verdict: Verdict;
   reasons: string[];
-  firstDrop: { cause: DropDiagnosis['cause']; message: string } | null;
+  firstDrop: Pick<DropDiagnosis, 'cause' | 'throwValue' | 'message'> | null;
   windMps2: number;
   aimIntoWind: boolean;
   handPeriodS: number;
@@ -195,6 +200,7 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     }
     await session.step();
     if (session.faultMessage() || session.liveBalls() === 0) break;
+    if (req.stopAtFirstDrop && session.firstDropDiagnosis()) break;
     // Keep the event queue short: the verdict reads the books, keeping only pattern changes.
     if (i % 512 === 0) collectPatternEvents(session.drainEvents(), reasons);
   }
@@ -228,7 +234,9 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     realtimeFactor: wallSeconds > 0 ? stats.simSeconds / wallSeconds : 0,
     verdict: fault ? 'fault' : stats.drops === 0 ? 'sustained' : 'dropped',
     reasons,
-    firstDrop: first ? { cause: first.cause, message: first.message } : null,
+    firstDrop: first
+      ? { cause: first.cause, throwValue: first.throwValue, message: first.message }
+      : null,
     windMps2: req.options.windMps2,
     aimIntoWind: req.options.aimIntoWind ?? true,
     handPeriodS: req.options.handPeriodS,

@@ -185,12 +185,15 @@ export function strokeOutcome(
   return replayStroke(reachEnv(c, def), c, stroke, segments);
 }
 
+/** Times from the catch to the release that the reach table measures, s (shortest first). */
+export const REACH_TIMES_LEFT_S: readonly number[] = [0.1, 0.15, 0.2, 0.3, 0.4, 0.5];
+
 /**
  * The measurement behind BODY_REACH_MPS: every case of `timesLeftS` × an 11 to the other hand and
  * a 10 to the same one, the best of `seeds` searches each, and the fastest stroke of all.
  */
 export function reachTable(
-  timesLeftS: number[] = [0.1, 0.15, 0.2, 0.3, 0.4, 0.5],
+  timesLeftS: readonly number[] = REACH_TIMES_LEFT_S,
   seeds: number[] = [1, 2, 3, 4],
   search: Omit<ReachSearch, 'seed'> = { segments: 6, population: 128, elites: 12, iterations: 60 },
 ): { rows: ReachResult[]; fastest: ReachResult } {
