@@ -1,0 +1,73 @@
+// `cli feasibility` from a separate process: the JSON report's fields on a tiny reference run,
+// exit 1 with the verdict for invalid and multiplex patterns, exit 2 with one line for absurd
+// noise scales and grids (no stack trace). Kept to a few spawns.
+import { spawnSync } from 'node:child_process';
+import { describe, expect, it } from 'vitest';
+
+function feasibility(args: string[]) {
+  const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', 'feasibility', ...args], {
+    encoding: 'utf8',
+    timeout: 60_000,
+  });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+describe('cli feasibility', () => {
+  it('prints one report with the margin and the map (reference controller, tiny settings)', () => {
+    const r = feasibility([
+      '3',
+      '--controller',
+      'reference',
+      '--seconds',
+      '1',
+      '--seeds',
+      '1',
+      '--steps',
+      '0',
+      '--grid-periods',
+      '0.5',
+      '--grid-dwells',
+      '0.5,0.7',
+      '--cell-seconds',
+      '1',
+      '--json',
+    ]);
+    expect(r.code, r.stderr).toBe(0);
+    const lines = r.stdout.trim().split('\n');
+    expect(lines).toHaveLength(1);
+    const report = JSON.parse(lines[0]);
+    expect(report).toMatchObject({ pattern: '3', verdict: 'assessed', balls: 3 });
+    for (const k of ['scale', 'upper', 'sustainsAtHuman', 'failure', 'trials', 'words', 'short'])
+      expect(report.margin).toHaveProperty(k);
+    expect(report.tempo.cells).toHaveLength(2);
+    for (const c of report.tempo.cells)
+      expect(['beyond-reach', 'drops', 'sustains', 'sustains-human']).toContain(c.status);
+  }, 60_000);
+
+  it('answers invalid and multiplex patterns with exit 1 and the reason', () => {
+    const bad = feasibility(['43', '--json']);
+    expect(bad.code).toBe(1);
+    expect(JSON.parse(bad.stdout)).toMatchObject({ verdict: 'invalid', margin: null });
+    const multiplex = feasibility(['[43]23']);
+    expect(multiplex.code).toBe(1);
+    expect(multiplex.stderr).toMatch(/UNSUPPORTED[\s\S]*multiplex/);
+  }, 60_000);
+
+  it.each([
+    [['3', '--max-noise', '50'], /--max-noise must be from 1 to 10, got 50/],
+    [
+      ['3', '--grid-periods', Array(25).fill('0.5').join(',')],
+      /--grid-periods: at most 20 values, got 25/,
+    ],
+    [['3', '--grid-dwells', '0.2'], /--grid-dwells must be between 0.3 and 0.9, got 0.2/],
+  ])(
+    'refuses %j with exit 2 and one message',
+    (args, message) => {
+      const r = feasibility(args);
+      expect(r.code).toBe(2);
+      expect(r.stderr).toMatch(message);
+      expect(r.stderr).not.toMatch(/\n\s+at /);
+    },
+    60_000,
+  );
+});

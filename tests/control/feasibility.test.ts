@@ -1,0 +1,260 @@
+// The robustness margin's bisection against known thresholds, its words, the tempo map's cell
+// reasons (reach before physics, short dwell, the drop's cause, the human-noise retry), and one
+// short physics report with the reference controller.
+import { describe, expect, it } from 'vitest';
+import { parseSiteswap } from '../../src/siteswap';
+import { defaultJugglerDef } from '../../src/sim';
+import { createReferencePolicies } from '../../src/control/reference';
+import {
+  checkMarginSettings,
+  findMargin,
+  marginShort,
+  marginWords,
+  maxMarginTrials,
+  type MarginSettings,
+  type TrialOutcome,
+} from '../../src/control/robustnessMargin';
+import {
+  checkTempoMapSettings,
+  judgeTempoCell,
+  SHORTEST_MEASURED_STROKE_S,
+  type CellRunner,
+  type TempoMapSettings,
+} from '../../src/control/tempoMap';
+import {
+  assembleFeasibility,
+  checkFeasibilitySettings,
+  defaultFeasibilitySettings,
+  feasibilityJobs,
+  feasibilityReport,
+  preflightFeasibility,
+  runFeasibilityJob,
+} from '../../src/control/feasibilityReport';
+
+const SETTINGS: MarginSettings = {
+  sustainS: 10,
+  seeds: [1, 2, 3],
+  bisectSteps: 3,
+  startScale: 1,
+  maxScale: 4,
+  minScale: 0.125,
+};
+
+/** A fake juggle that fails exactly above `threshold` (seed 2 only, to see which seed is named). */
+function thresholdRun(threshold: number, calls: [number, number][] = []) {
+  return async (scale: number, seed: number): Promise<TrialOutcome> => {
+    calls.push([scale, seed]);
+    if (scale <= threshold || seed !== 2) return { sustained: true };
+    return {
+      sustained: false,
+      failure: {
+        scale,
+        seed,
+        timeS: 1,
+        cause: 'too wide',
+        throwValue: 7,
+        message: `failed at ${scale}`,
+      },
+    };
+  };
+}
+
+describe('robustness margin', () => {
+  it.each([0.3, 0.9, 1, 1.3, 2.5, 3.9])(
+    'brackets a threshold of %s within one bisection ratio',
+    async (threshold) => {
+      const m = await findMargin(thresholdRun(threshold), SETTINGS);
+      expect(m.scale).toBeLessThanOrEqual(threshold);
+      expect(m.upper).not.toBeNull();
+      expect(m.upper!).toBeGreaterThan(threshold);
+      // Three log-scale halvings of a factor-2 bracket: within 2^(1/8).
+      expect(m.upper! / m.scale).toBeLessThanOrEqual(2 ** (1 / 8) + 1e-9);
+      expect(m.sustainsAtHuman).toBe(threshold >= 1);
+      expect(m.failure?.scale).toBe(m.upper);
+      expect(m.failure?.seed).toBe(2);
+      expect(m.trials.length).toBeLessThanOrEqual(maxMarginTrials(SETTINGS));
+    },
+  );
+
+  it('stops a scale at its first failing seed', async () => {
+    const calls: [number, number][] = [];
+    await findMargin(thresholdRun(1.5, calls), SETTINGS);
+    // At scale 2 seed 1 sustains and seed 2 fails: seed 3 is not run.
+    expect(calls.filter(([s]) => s === 2).map(([, seed]) => seed)).toEqual([1, 2]);
+  });
+
+  it('says "or more" when the largest scale sustains, and "drops" when even 0 does not', async () => {
+    const strong = await findMargin(thresholdRun(100), SETTINGS);
+    expect(strong).toMatchObject({ scale: 4, upper: null, failure: null });
+    expect(marginShort(strong)).toBe('≥ 4.0×');
+    expect(marginWords(strong)).toContain('or more');
+    const never = await findMargin(thresholdRun(-1), { ...SETTINGS, seeds: [2] });
+    expect(never).toMatchObject({ scale: 0, upper: 0, dropsWithoutNoise: true });
+    expect(never.trials.map((t) => t.scale)).toEqual([1, 0.5, 0.25, 0.125, 0]);
+    expect(marginShort(never)).toBe('drops');
+    const tiny = await findMargin(thresholdRun(0.01), SETTINGS);
+    expect(tiny).toMatchObject({ scale: 0, upper: 0.125, dropsWithoutNoise: false });
+    expect(marginShort(tiny)).toBe('< 0.13×');
+  });
+
+  it('words a margin above and below the human default', async () => {
+    const above = marginWords(await findMargin(thresholdRun(1.85), SETTINGS));
+    expect(above).toMatch(
+      /^sustains at 1\.[78]× human noise \(it drops at (1\.9|2\.0)×\); beyond it the 7s fail first \(too wide\)$/,
+    );
+    const below = marginWords(await findMargin(thresholdRun(0.5), SETTINGS));
+    // 0.5× the human default: 1 % speed, 0.75° direction, 4.5 ms timing.
+    expect(below).toMatch(
+      /^drops at human noise: its throws need 1\.0 % speed, 0\.75° direction, 4\.5 ms timing/,
+    );
+  });
+
+  it('refuses settings that cannot give a margin', () => {
+    expect(checkMarginSettings(SETTINGS)).toBeNull();
+    expect(checkMarginSettings({ ...SETTINGS, seeds: [] })).toMatch(/1 to 32 seeds/);
+    expect(checkMarginSettings({ ...SETTINGS, maxScale: 50 })).toMatch(/at most 10/);
+    expect(checkMarginSettings({ ...SETTINGS, sustainS: NaN })).toMatch(/sustain time/);
+    expect(checkMarginSettings({ ...SETTINGS, bisectSteps: 2.5 })).toMatch(/bisection steps/);
+  });
+});
+
+const MAP: TempoMapSettings = { periods: [0.5], dwells: [0.7], sustainS: 5, humanSeed: 1 };
+
+function pattern(text: string) {
+  const r = parseSiteswap(text);
+  if (!r.ok) throw new Error(text);
+  return r.value;
+}
+
+describe('tempo map cells', () => {
+  const def = defaultJugglerDef();
+  const base = { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 };
+
+  it('judges a cell beyond the reach without running it', async () => {
+    let runs = 0;
+    const run: CellRunner = async () => {
+      runs++;
+      return { sustained: true };
+    };
+    // An 11 (b) at a 1 s hand period needs far more than 14.1 m/s.
+    const cell = await judgeTempoCell(
+      pattern('b'),
+      base,
+      { handPeriodS: 1, dwellRatio: 0.5 },
+      MAP,
+      def,
+      run,
+    );
+    expect(cell).toMatchObject({ status: 'beyond-reach', reason: 'beyond reach' });
+    expect(cell.neededMps).toBeGreaterThan(14.1);
+    expect(runs).toBe(0);
+  });
+
+  it('names a short dwell, the drop cause, or the failure at human noise', async () => {
+    const drops: CellRunner = async () => ({
+      sustained: false,
+      reason: 'missed catch',
+      message: 'm',
+    });
+    const short = await judgeTempoCell(
+      pattern('3'),
+      base,
+      { handPeriodS: 0.3, dwellRatio: 0.3 },
+      MAP,
+      def,
+      drops,
+    );
+    expect(0.3 * 0.3).toBeLessThan(SHORTEST_MEASURED_STROKE_S);
+    expect(short).toMatchObject({ status: 'drops', reason: 'short dwell' });
+    const plain = await judgeTempoCell(
+      pattern('3'),
+      base,
+      { handPeriodS: 0.5, dwellRatio: 0.7 },
+      MAP,
+      def,
+      drops,
+    );
+    expect(plain).toMatchObject({ status: 'drops', reason: 'missed catch', message: 'm' });
+    const scales: number[] = [];
+    const noisyFails: CellRunner = async (_o, scale) => {
+      scales.push(scale);
+      return scale === 0
+        ? { sustained: true }
+        : { sustained: false, reason: 'too long', message: 'x' };
+    };
+    const cell = await judgeTempoCell(
+      pattern('3'),
+      base,
+      { handPeriodS: 0.5, dwellRatio: 0.7 },
+      MAP,
+      def,
+      noisyFails,
+    );
+    expect(cell).toMatchObject({ status: 'sustains', reason: 'too long' });
+    expect(scales).toEqual([0, 1]);
+    const noRetry = await judgeTempoCell(
+      pattern('3'),
+      base,
+      { handPeriodS: 0.5, dwellRatio: 0.7 },
+      { ...MAP, humanSeed: null },
+      def,
+      noisyFails,
+    );
+    expect(noRetry).toMatchObject({ status: 'sustains', reason: null });
+  });
+
+  it('refuses absurd grids', () => {
+    expect(checkTempoMapSettings(MAP)).toBeNull();
+    expect(checkTempoMapSettings({ ...MAP, periods: Array(21).fill(0.5) })).toMatch(
+      /1 to 20 hand periods/,
+    );
+    expect(checkTempoMapSettings({ ...MAP, dwells: [0.95] })).toMatch(
+      /dwell ratios must be between 0.3 and 0.9, got 0.95/,
+    );
+    expect(checkTempoMapSettings({ ...MAP, periods: [] })).toMatch(/1 to 20 hand periods, got 0/);
+  });
+});
+
+describe('feasibility report', () => {
+  const options = { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 };
+  const head = { pattern: '3', options, controller: 'reference' };
+
+  it('answers an invalid or multiplex pattern before any physics', () => {
+    const s = defaultFeasibilitySettings();
+    expect(checkFeasibilitySettings(s)).toBeNull();
+    expect(preflightFeasibility({ ...head, pattern: '43' }, s)).toMatchObject({
+      verdict: 'invalid',
+      margin: null,
+    });
+    const multiplex = preflightFeasibility({ ...head, pattern: '[43]23' }, s);
+    expect(multiplex?.verdict).toBe('unsupported');
+    expect(multiplex?.reasons.join(' ')).toMatch(/multiplex/);
+    expect(preflightFeasibility(head, s)).toBeNull();
+  });
+
+  it('juggles the margin and a small map with the reference controller, jobs in any order', async () => {
+    const s = defaultFeasibilitySettings();
+    s.margin = { ...s.margin, sustainS: 2, seeds: [1], bisectSteps: 1, maxScale: 2 };
+    s.tempo = { periods: [0.5, 1.0], dwells: [0.7], sustainS: 1, humanSeed: null };
+    const req = {
+      ...head,
+      pattern: 'b',
+      policies: createReferencePolicies(),
+      nowMs: () => performance.now(),
+    };
+    const progress: [number, number][] = [];
+    const report = await feasibilityReport(req, s, (d, t) => progress.push([d, t]));
+    expect(report.verdict).toBe('assessed');
+    expect(report.tempo?.cells.map((c) => c.status)[1]).toBe('beyond-reach');
+    expect(report.margin?.words).toBe(marginWords(report.margin!));
+    const last = progress.at(-1)!;
+    expect(last[0]).toBeCloseTo(last[1], 9);
+    // The same jobs run in reverse give the same report (each job is independent).
+    const jobs = feasibilityJobs(s).reverse();
+    const results = [];
+    for (const j of jobs) results.push(await runFeasibilityJob(req, s, j));
+    const again = assembleFeasibility(req, s, results, 0);
+    expect(again.tempo?.cells).toEqual(report.tempo?.cells);
+    expect(again.margin?.trials).toEqual(report.margin?.trials);
+  }, 60_000);
+});
