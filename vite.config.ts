@@ -137,6 +137,8 @@ export default defineConfig({
     include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'planck'],
     exclude: ['onnxruntime-web'],
   },
+  // ES module workers: the feasibility worker loads onnxruntime-web on demand (a split chunk).
+  worker: { format: 'es' },
   build: {
     outDir: 'dist',
     emptyOutDir: true,

@@ -2,7 +2,8 @@
 // lifecycle (sessionLifecycle.ts), the feasibility panel (feasibilityPanel.ts), the learned
 // policies (learnedPolicies.ts), the pattern library (libraryPanel.ts), the address bar
 // (addressBar.ts), the export panel (exportPanel.ts) and the debug hooks (debugHooks.ts) around one
-// JugglerRunner. All text goes in by textContent.
+// JugglerRunner, and the difficulty check (difficultyPanel.ts: the margin and tempo map, in Web
+// Workers). All text goes in by textContent.
 import type { Pattern } from '../siteswap/types';
 import { updateLinks } from './addressBar';
 import type { ClipSource } from './clipRenderer';
@@ -10,6 +11,7 @@ import { bindControls, syncPlayButton } from './controls';
 import { appHooks, installDebugHooks } from './debugHooks';
 import { byId, showNotice } from './dom';
 import { ExportPanel } from './exportPanel';
+import { DifficultyPanel } from './difficultyPanel';
 import { FeasibilityPanel } from './feasibilityPanel';
 import { parsePattern } from './jugglerFactory';
 import { JugglerRunner, type RunnerFrame } from './jugglerRunner';
@@ -24,6 +26,7 @@ export class CascadeApp {
   private readonly settings: AppSettings;
   private readonly field: PatternField;
   private readonly panel = new FeasibilityPanel();
+  private readonly difficulty = new DifficultyPanel();
   private readonly runner: JugglerRunner;
   private readonly juggler: SessionLifecycle;
   private readonly workbench: Workbench;
@@ -70,6 +73,7 @@ export class CascadeApp {
       notice: showNotice,
       started: (session, pattern) => {
         this.panel.started(pattern);
+        this.assessDifficulty(pattern);
         this.workbench.running(pattern);
         this.runner.setSession(session);
         showControllerBadge(this.juggler.controllerState());
@@ -77,6 +81,7 @@ export class CascadeApp {
       },
       followed: (pattern) => {
         this.panel.followed(pattern);
+        this.assessDifficulty(pattern);
         this.workbench.running(pattern);
         updateLinks(this.settings);
       },
@@ -91,7 +96,21 @@ export class CascadeApp {
         settings: this.settings,
         session: () => this.juggler.session,
         controller: () => this.juggler.activeController(),
+        difficulty: () => this.difficulty.report,
       }),
+    );
+  }
+
+  /** The margin and tempo map of the pattern juggled now, at the page's tempo and controller. */
+  private assessDifficulty(pattern: Pattern): void {
+    this.difficulty.assess(
+      pattern.input,
+      {
+        handPeriodS: this.settings.handPeriodS,
+        dwellRatio: this.settings.dwellRatio,
+        windMps2: this.settings.windMps2,
+      },
+      this.settings.controller,
     );
   }
 

@@ -1,5 +1,6 @@
 // Read-only hooks on `window.cascadeDebug` for the browser tests and the benchmark
 // (scripts/bench-browser.ts): frames drawn, state, and frame, step and policy-query timings.
+import type { FeasibilityReport } from '../control/feasibilityReport';
 import type { JugglerSession } from '../control/session';
 import type { Controller } from './jugglerFactory';
 import type { JugglerRunner } from './jugglerRunner';
@@ -26,6 +27,8 @@ export interface AppDebugSources {
   settings: AppSettings;
   session: () => JugglerSession | null;
   controller: () => Controller;
+  /** The difficulty panel's last finished report (difficultyPanel.ts). */
+  difficulty: () => FeasibilityReport | null;
 }
 
 export function installDebugHooks(hooks: object): void {
@@ -33,7 +36,13 @@ export function installDebugHooks(hooks: object): void {
 }
 
 /** The app's hooks: the runner's, plus stats, settings, the controller and timings. */
-export function appHooks({ runner, settings, session, controller }: AppDebugSources): object {
+export function appHooks({
+  runner,
+  settings,
+  session,
+  controller,
+  difficulty,
+}: AppDebugSources): object {
   return {
     ...runnerHooks(runner),
     frameWorkMs: () => [...runner.frameWorkMs],
@@ -42,6 +51,7 @@ export function appHooks({ runner, settings, session, controller }: AppDebugSour
     stats: () => runner.getSession()?.stats() ?? null,
     settings: () => ({ ...settings }),
     controller: () => controller().kind,
+    difficulty: () => difficulty(),
     /** Median ms of `n` session steps run back to back while the animation is paused. */
     timeSteps: async (n: number) => {
       const s = session();
