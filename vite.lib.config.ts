@@ -26,6 +26,8 @@ function copyOrtWasm(): Plugin {
 
 export default defineConfig({
   publicDir: false,
+  // Emitted files (the margin's worker) are found relative to the script, wherever it is served.
+  base: './',
   plugins: [copyOrtWasm()],
   // Read by src/ui/policyLoader.ts: where onnxruntime-web finds the files above, relative to the script.
   define: { __CASCADE_ORT_WASM_DIR__: JSON.stringify('./ort/') },
@@ -33,6 +35,8 @@ export default defineConfig({
     alias: [{ find: /^onnxruntime-web$/, replacement: 'onnxruntime-web/wasm' }],
     conditions: ['onnxruntime-web-use-extern-wasm', ...defaultClientConditions],
   },
+  // ES module workers (the margin's worker loads onnxruntime-web on demand).
+  worker: { format: 'es' },
   build: {
     outDir: 'dist-lib',
     emptyOutDir: true,

@@ -1,6 +1,7 @@
 // <cascade-juggler pattern="531" view="2d"> custom element for docs sites: a canvas in a shadow
 // root running the juggler. Attributes: pattern, view (2d|3d), period (s), dwell, wind (m/s²),
 // speed, trails, controller (learned|reference) and policies (URL of a folder with catch/throw .onnx).
+// A second badge shows the pattern's robustness margin against execution noise ("1.3×").
 import type { AppSettings } from '../ui/urlState';
 import { elementBadge, elementSettings, SETTING_ATTRIBUTES } from './elementState';
 import { MiniJuggler } from './miniJuggler';
@@ -10,6 +11,9 @@ const SHADOW_CSS = `
 canvas { display: block; width: 100%; height: 100%; }
 .badge { position: absolute; right: 6px; bottom: 6px; font: 11px system-ui, sans-serif;
   padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473; }
+.margin { position: absolute; left: 6px; bottom: 6px; font: 11px system-ui, sans-serif;
+  padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473; }
+.margin:empty { display: none; }
 .notice { position: absolute; left: 6px; top: 6px; right: 6px; margin: 0; font: 12px system-ui, sans-serif;
   background: #fff4e5; border-left: 3px solid #e0a21b; padding: 3px 6px; }
 .notice:empty { display: none; }
@@ -20,6 +24,7 @@ export class CascadeJugglerElement extends HTMLElement {
   private juggler: MiniJuggler | null = null;
   private canvas: HTMLCanvasElement;
   private readonly badge: HTMLElement;
+  private readonly marginBadge: HTMLElement;
   private readonly noticeBox: HTMLElement;
   private restartQueued = false;
 
@@ -32,10 +37,12 @@ export class CascadeJugglerElement extends HTMLElement {
     this.canvas.setAttribute('role', 'img');
     this.badge = document.createElement('span');
     this.badge.className = 'badge';
+    this.marginBadge = document.createElement('span');
+    this.marginBadge.className = 'margin';
     this.noticeBox = document.createElement('p');
     this.noticeBox.className = 'notice';
     this.noticeBox.setAttribute('role', 'status');
-    root.append(style, this.canvas, this.badge, this.noticeBox);
+    root.append(style, this.canvas, this.badge, this.marginBadge, this.noticeBox);
   }
 
   /**
@@ -92,6 +99,10 @@ export class CascadeJugglerElement extends HTMLElement {
           this.badge.textContent = elementBadge(kind, replaced);
           this.badge.title = detail;
           this.badge.dataset.loading = String(loading);
+        },
+        margin: (short, words) => {
+          this.marginBadge.textContent = short === '' ? '' : `noise margin ${short}`;
+          this.marginBadge.title = words;
         },
       },
       base,

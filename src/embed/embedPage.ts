@@ -22,7 +22,8 @@ function main(): void {
   const label = document.getElementById('embed-pattern');
   const play = document.getElementById('play');
   const full = document.getElementById('open-full') as HTMLAnchorElement | null;
-  if (!canvas || !badge || !label || !play || !full)
+  const margin = document.getElementById('embed-margin');
+  if (!canvas || !badge || !label || !play || !full || !margin)
     throw new Error('embed page markup is incomplete');
   const juggler = new MiniJuggler(
     canvas,
@@ -40,6 +41,10 @@ function main(): void {
               : 'learned';
         badge.title = detail;
         badge.dataset.loading = String(loading);
+      },
+      margin: (short, words) => {
+        margin.textContent = short === '' ? 'margin: —' : `margin ${short}`;
+        margin.title = words;
       },
     },
     'policies/',

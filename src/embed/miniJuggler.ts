@@ -1,5 +1,6 @@
 // The juggler with minimal chrome, shared by embed.html and <cascade-juggler>: parse settings,
-// start on the reference controller at once, switch to the learned policies when they load.
+// start on the reference controller at once, switch to the learned policies when they load; the
+// pattern's robustness margin (the compact form of the app's difficulty check) from a worker.
 import type { PolicyRole } from '../control/policy';
 import type { SessionOptions } from '../control/session';
 import type { Pattern } from '../siteswap/types';
@@ -12,6 +13,8 @@ import {
   type Controller,
 } from '../ui/jugglerFactory';
 import { JugglerRunner, type RunnerFrame } from '../ui/jugglerRunner';
+import { defaultFeasibilitySettings } from '../control/feasibilityReport';
+import { startFeasibility, type FeasibilityRun } from '../ui/feasibilityPool';
 import { loadLearnedController } from '../ui/policyLoader';
 import { DEFAULT_SETTINGS, type AppSettings } from '../ui/urlState';
 import { takeOverRoles } from './elementState';
@@ -30,6 +33,11 @@ export interface MiniJugglerHooks {
     loading: boolean,
     replaced: readonly PolicyRole[],
   ) => void;
+  /**
+   * The robustness margin: `short` ("1.3×", "≥ 4.0×", "drops"; '…' while measured, '' when it
+   * could not be), `words` the sentence (or why it failed).
+   */
+  margin?: (short: string, words: string) => void;
 }
 
 export class MiniJuggler {
@@ -42,6 +50,7 @@ export class MiniJuggler {
   private settings: AppSettings;
   /** The pattern juggled, parsed once (null only if even the default were not valid). */
   private readonly juggled: Pattern | null;
+  private marginRun: FeasibilityRun | null = null;
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -67,6 +76,7 @@ export class MiniJuggler {
     this.juggled = this.choosePattern();
     this.start();
     this.runner.start();
+    this.assessMargin();
     if (settings.controller === 'learned' && policiesBase !== null)
       void this.loadLearned(policiesBase);
     else
@@ -147,7 +157,38 @@ export class MiniJuggler {
     }
   }
 
+  /** The margin alone (no tempo map), in one worker, with the controller asked for. */
+  private assessMargin(): void {
+    const hook = this.hooks.margin;
+    if (!hook || !this.juggled) return;
+    hook('…', 'measuring the margin against execution noise…');
+    const learned = this.settings.controller === 'learned' && this.policiesBase !== null;
+    const run = startFeasibility({
+      pattern: this.juggled.input,
+      options: this.options(),
+      controller: learned ? 'learned' : 'reference',
+      settings: defaultFeasibilitySettings(),
+      jobs: [{ kind: 'margin' }],
+      workers: 1,
+      policiesBase: new URL(this.policiesBase ?? './', location.href).href,
+      hasManifest: this.hasManifest,
+    });
+    this.marginRun = run;
+    void run.result.then((o) => {
+      if (this.marginRun !== run) return;
+      this.marginRun = null;
+      if (o.kind === 'done' && o.report.margin)
+        hook(
+          o.report.margin.short,
+          `${o.report.pattern} ${o.report.margin.words} (1× = human execution noise)`,
+        );
+      else if (o.kind === 'failed') hook('', `the margin could not be measured: ${o.message}`);
+    });
+  }
+
   dispose(): void {
+    this.marginRun?.cancel();
+    this.marginRun = null;
     this.runner.dispose();
   }
 }

@@ -15,6 +15,10 @@ export type FeasibilityWorkerRequest =
       controller: ControllerKind;
       /** Absolute URL of the policies folder, ending in "/" (a worker's relative URLs differ). */
       policiesBase: string;
+      /** The folder has the app build's manifest.json (a docs site's copy has not). */
+      hasManifest: boolean;
+      /** onnxruntime-web's wasm folder as the page resolved it (undefined: where it looks itself). */
+      wasmPaths: string | undefined;
     }
   | {
       type: 'job';

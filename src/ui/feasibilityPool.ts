@@ -16,6 +16,7 @@ import {
 import type { SessionOptions } from '../control/session';
 import type { FeasibilityWorkerReply, FeasibilityWorkerRequest } from './feasibilityMessages';
 import type { ControllerKind } from './jugglerFactory';
+import { ortWasmPaths } from './policyLoader';
 
 export type FeasibilityOutcome =
   | { kind: 'done'; report: FeasibilityReport; notice: string | null }
@@ -37,6 +38,8 @@ export interface FeasibilityRunArgs {
   jobs?: FeasibilityJob[];
   /** Absolute URL of the policies folder, ending in "/". */
   policiesBase: string;
+  /** The folder has the app build's manifest.json (default true). */
+  hasManifest?: boolean;
   /** Workers at most (default: the machine's cores, up to 4). */
   workers?: number;
   /** 0..1 of the jobs' simulated-second budget. */
@@ -132,7 +135,13 @@ export function startFeasibility(args: FeasibilityRunArgs): FeasibilityRun {
       e.preventDefault();
       end({ kind: 'failed', message: `its worker stopped: ${e.message || 'it crashed'}` });
     };
-    send(w, { type: 'init', controller: args.controller, policiesBase: args.policiesBase });
+    send(w, {
+      type: 'init',
+      controller: args.controller,
+      policiesBase: args.policiesBase,
+      hasManifest: args.hasManifest ?? true,
+      wasmPaths: ortWasmPaths(),
+    });
   }
   return { result, cancel: () => end({ kind: 'cancelled' }) };
 }

@@ -22,7 +22,7 @@ scope.onmessage = (event) => {
   if (m.type === 'init') {
     ready = (async () => {
       if (m.controller === 'learned') {
-        const r = await loadLearnedController(m.policiesBase, () => {});
+        const r = await loadLearnedController(m.policiesBase, () => {}, m.hasManifest, m.wasmPaths);
         if (r.ok) {
           scope.postMessage({ type: 'ready', controller: 'learned', notice: null });
           return r.controller;

@@ -21,7 +21,8 @@ export type LoadResult = { ok: true; controller: Controller } | { ok: false; mes
  */
 declare const __CASCADE_ORT_WASM_DIR__: string | undefined;
 
-function ortWasmPaths(): string | undefined {
+/** Where onnxruntime-web's wasm files are, as an absolute URL (library build), or undefined. */
+export function ortWasmPaths(): string | undefined {
   if (typeof __CASCADE_ORT_WASM_DIR__ !== 'string') return undefined;
   return new URL(__CASCADE_ORT_WASM_DIR__, import.meta.url).href;
 }
@@ -68,6 +69,8 @@ export async function loadLearnedController(
   onProgress: (p: PolicyProgress) => void,
   /** Read `<base>manifest.json` first (true where the app's Vite plugin wrote one). */
   useManifest = true,
+  /** onnxruntime-web's wasm folder (a worker passes the page's: its own script lies elsewhere). */
+  wasmPaths: string | undefined = ortWasmPaths(),
 ): Promise<LoadResult> {
   const loaded: Record<PolicyRole, number> = { catch: 0, throw: 0 };
   const total: Record<PolicyRole, number> = { catch: 0, throw: 0 };
@@ -106,7 +109,7 @@ export async function loadLearnedController(
       return { metadata, modelBytes };
     },
     modelName: (role) => `${base}${role}.onnx`,
-    wasmPaths: ortWasmPaths(),
+    wasmPaths,
   });
   if (!result.ok) return { ok: false, message: `Learned policies not loaded: ${result.message}.` };
   onProgress({ fraction: 1, label: 'policies ready' });

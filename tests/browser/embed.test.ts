@@ -257,6 +257,22 @@ describe('embedding', () => {
     await page.close();
   });
 
+  it('the embed page and <cascade-juggler> show the compact noise margin', async () => {
+    const page = await b.context.newPage();
+    await page.goto(`${b.baseUrl}embed.html?pattern=3&view=2d`);
+    await expect
+      .poll(() => page.locator('#embed-margin').textContent(), { timeout: 90_000 })
+      .toMatch(/^margin (≥ |< )?\d+\.\d+×$|^margin drops$/);
+    expect(await page.locator('#embed-margin').getAttribute('title')).toMatch(/human/);
+    await page.close();
+    const docs = await b.context.newPage();
+    await docs.goto(`${docsUrl}policies-alone.html`);
+    await expect
+      .poll(() => shadowText(docs, 0, '.margin'), { timeout: 90_000 })
+      .toMatch(/^noise margin (≥ |< )?\d+\.\d+×$|^noise margin drops$/);
+    await docs.close();
+  });
+
   it('<cascade-juggler> with a catch policy answering NaN: reference catch, and says why', async () => {
     const page = await b.context.newPage();
     const errorsBefore = b.errors.length;
