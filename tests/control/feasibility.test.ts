@@ -30,6 +30,7 @@ import {
   preflightFeasibility,
   runFeasibilityJob,
 } from '../../src/control/feasibilityReport';
+import { DWELL_RATIO_RANGE, HAND_PERIOD_RANGE_S } from '../../src/ui/urlState';
 
 const SETTINGS: MarginSettings = {
   sustainS: 10,
@@ -201,6 +202,18 @@ describe('tempo map cells', () => {
       noisyFails,
     );
     expect(noRetry).toMatchObject({ status: 'sustains', reason: null });
+  });
+
+  it("covers the app's slider ranges with the default grid", () => {
+    const { periods, dwells } = defaultFeasibilitySettings().tempo;
+    expect([Math.min(...periods), Math.max(...periods)]).toEqual([
+      HAND_PERIOD_RANGE_S.min,
+      HAND_PERIOD_RANGE_S.max,
+    ]);
+    expect([Math.min(...dwells), Math.max(...dwells)]).toEqual([
+      DWELL_RATIO_RANGE.min,
+      DWELL_RATIO_RANGE.max,
+    ]);
   });
 
   it('refuses absurd grids', () => {
