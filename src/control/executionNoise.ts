@@ -4,34 +4,19 @@
 // a pure function of (seed, beat, hand): the same seed gives the same run bit for bit, and the
 // draws do not depend on how often or in what order the director asks. Pure: no DOM, no physics.
 import type { Hand } from '../siteswap/types';
-import { mulberry32, normal } from '../sim/random';
+import { mulberry32 } from '../sim/random';
+import {
+  cappedNormal,
+  HUMAN_EXECUTION_NOISE,
+  NOISE_CAP_SD,
+  noisyReleaseVelocity,
+  type ExecutionNoiseParams,
+} from '../sim/releaseNoise';
 
-/** The noise at scale 1, one standard deviation of each. */
-export interface ExecutionNoiseParams {
-  /** Relative SD of the release speed, σ_v / |v| (signal-dependent: σ_v is proportional to |v|). */
-  speedCv: number;
-  /** SD of the release direction in the throwing plane, rad. */
-  angleSdRad: number;
-  /** SD of the release time about the planned release, s. */
-  timingSdS: number;
-}
-
-/**
- * Scale 1, the human default (docs/feasibility.md has the sources and what is assumed): release
- * timing 9 ms (Cohen & Sternad 2012, skilled throwing); speed 2 % and direction 1.5° are
- * documented assumptions, not juggling measurements.
- */
-export const HUMAN_EXECUTION_NOISE: Readonly<ExecutionNoiseParams> = Object.freeze({
-  speedCv: 0.02,
-  angleSdRad: (1.5 * Math.PI) / 180,
-  timingSdS: 0.009,
-});
+export { HUMAN_EXECUTION_NOISE, NOISE_CAP_SD, type ExecutionNoiseParams };
 
 /** The largest noise scale accepted (10 × the human default already drops nearly every throw). */
 export const MAX_NOISE_SCALE = 10;
-
-/** Draws are capped at this many SDs, so no draw at scale 10 reverses a throw. */
-export const NOISE_CAP_SD = 4;
 
 /** Why `scale` cannot be a noise scale, or null when it can. */
 export function checkNoiseScale(scale: number): string | null {
@@ -60,10 +45,6 @@ function fmix32(h: number): number {
 const STREAM_VELOCITY = 1;
 const STREAM_TIMING = 2;
 
-function capped(z: number): number {
-  return Math.max(-NOISE_CAP_SD, Math.min(NOISE_CAP_SD, z));
-}
-
 export class ExecutionNoise {
   readonly params: Readonly<ExecutionNoiseParams>;
 
@@ -89,8 +70,8 @@ export class ExecutionNoise {
   /** Standard normal deviates (capped) behind one throw's release velocity: speed, angle. */
   velocityDeviates(beat: number, hand: Hand): [number, number] {
     const r = this.rng(beat, hand, STREAM_VELOCITY);
-    const zSpeed = capped(normal(r));
-    const zAngle = capped(normal(r));
+    const zSpeed = cappedNormal(r);
+    const zAngle = cappedNormal(r);
     return [zSpeed, zAngle];
   }
 
@@ -100,11 +81,7 @@ export class ExecutionNoise {
    */
   releaseVelocity(v: readonly [number, number], beat: number, hand: Hand): [number, number] {
     const [zSpeed, zAngle] = this.velocityDeviates(beat, hand);
-    const k = 1 + this.scale * this.params.speedCv * zSpeed;
-    const a = this.scale * this.params.angleSdRad * zAngle;
-    const c = Math.cos(a);
-    const s = Math.sin(a);
-    return [k * (c * v[0] - s * v[1]), k * (s * v[0] + c * v[1])];
+    return noisyReleaseVelocity(v, zSpeed, zAngle, this.scale, this.params);
   }
 
   /**
@@ -112,7 +89,7 @@ export class ExecutionNoise {
    * between 10 ms control steps, so the release happens at the step nearest the offset time.
    */
   releaseOffsetS(beat: number, hand: Hand): number {
-    const z = capped(normal(this.rng(beat, hand, STREAM_TIMING)));
+    const z = cappedNormal(this.rng(beat, hand, STREAM_TIMING));
     return this.scale * this.params.timingSdS * z;
   }
 }

@@ -6,6 +6,7 @@ import type { ArmId, ArmPoint, JugglerDef } from '../sim/def';
 import { armLengths, jointSpeedsForPalmVelocity, solvePalmIk } from '../sim/kinematics';
 import { NEUTRAL_HAND_ANGLE_RAD } from '../sim/pose';
 import { uniform, type Rng } from '../sim/random';
+import { cappedNormal, noisyReleaseVelocity } from '../sim/releaseNoise';
 
 export interface TaskDistribution {
   /** Throw values to draw from (beats); a 1 is a quick hand-to-hand pass, a 2 a low same-hand toss. */
@@ -75,6 +76,24 @@ export interface TaskDistribution {
    * m/s (0: no cap). A wide tempo range asks for throws beyond the body's reach otherwise.
    */
   maxThrowSpeedMps: number;
+  /**
+   * Catch env: the incoming ball leaves the thrower's hand with the juggler's execution noise at
+   * this scale (speed and direction, src/sim/releaseNoise.ts; 1 = the human default), on top of
+   * the landing and air-time noise above. 0, the default: none drawn (the episodes stay).
+   * Release-time noise needs no draw here: it moves the whole flight, as `leadTimeS` does.
+   */
+  releaseNoiseScale: number;
+}
+
+/** A ballistic velocity with a release-noise draw on it. */
+function noisy(
+  v: { vx: number; vy: number },
+  zSpeed: number,
+  zAngle: number,
+  scale: number,
+): { vx: number; vy: number } {
+  const [vx, vy] = noisyReleaseVelocity([v.vx, v.vy], zSpeed, zAngle, scale);
+  return { vx, vy };
 }
 
 /** ± jitter of the hand angle about neutral in a drawn arm state, rad (throw starts: default). */
@@ -109,6 +128,7 @@ export function defaultTaskDistribution(): TaskDistribution {
     throwStartWristSpeedRadPerS: 0,
     throwStartSpreadProbability: 1,
     maxThrowSpeedMps: 0,
+    releaseNoiseScale: 0,
   };
 }
 
@@ -169,6 +189,8 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   probability('throwStartSpreadProbability', t.throwStartSpreadProbability);
   if (!(t.maxThrowSpeedMps >= 0))
     out.push(`task.maxThrowSpeedMps must be >= 0 (0: no cap), got ${t.maxThrowSpeedMps}`);
+  if (!(t.releaseNoiseScale >= 0 && t.releaseNoiseScale <= 10))
+    out.push(`task.releaseNoiseScale must be from 0 to 10, got ${t.releaseNoiseScale}`);
   return out;
 }
 
@@ -286,7 +308,7 @@ export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
   // no arm could reach the ball) shifts the landing point.
   const drift = (1 - comp) * 0.5 * wind * tAir * tAir;
   const residual = Math.max(-t.maxWindDriftM, Math.min(t.maxWindDriftM, drift));
-  const v = ballisticVelocity(
+  const aimed = ballisticVelocity(
     release.x,
     release.y,
     landX + residual,
@@ -295,6 +317,11 @@ export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
     def.gravityMps2,
     wind,
   );
+  // Drawn only when enabled, so that the default distribution's episodes stay as they were.
+  const v =
+    t.releaseNoiseScale > 0
+      ? noisy(aimed, cappedNormal(rng), cappedNormal(rng), t.releaseNoiseScale)
+      : aimed;
 
   // Start `lead` before the nominal catch, but not before the ball leaves the thrower's hand.
   const lead = Math.min(uniform(rng, t.leadTimeS[0], t.leadTimeS[1]), tAir - def.controlDtS);

@@ -11,6 +11,7 @@ import {
   validateTaskDistribution,
 } from '../../src/env/tasks';
 import { ballisticVelocity } from '../../src/sim/ballistics';
+import { descendingCrossing } from '../../src/env/intercept';
 import { mulberry32 } from '../../src/sim/random';
 import { defaultJugglerDef } from '../../src/sim';
 import { armLengths, palmPosition } from '../../src/sim/kinematics';
@@ -176,6 +177,38 @@ describe('the speed cap on a rhythm', () => {
     const t = resolveTaskDistribution({ maxThrowSpeedMps: -2 });
     expect(validateTaskDistribution(t)).toContain(
       'task.maxThrowSpeedMps must be >= 0 (0: no cap), got -2',
+    );
+  });
+});
+
+describe('release noise on the catch env’s incoming balls', () => {
+  /** How far each drawn ball crosses the catching line from the catch point (m). */
+  function misses(releaseNoiseScale: number, n: number): number[] {
+    const t = resolveTaskDistribution({ values: [9], windProbability: 0, releaseNoiseScale });
+    const rng = mulberry32(11);
+    const catchPt = armPointInWorld(def, 0, def.catchPoint);
+    const out = new Float64Array(4);
+    return Array.from({ length: n }, () => {
+      const { ball } = sampleCatchTask(rng, def, t);
+      expect(
+        descendingCrossing(ball.x, ball.y, ball.vx, ball.vy, 0, def.gravityMps2, catchPt.y, out),
+      ).toBe(true);
+      return Math.abs(out[0] - catchPt.x);
+    });
+  }
+
+  it('spreads the landings as the juggler’s noise would, only when asked', () => {
+    // Without: within the ±8 cm landing noise (and a little for the ±4 cm height). A 9 at scale 1 leaves ±1.5° off at ~10 m/s for
+    // ~2 s: a sideways SD of several decimetres, so many land far outside that box.
+    expect(Math.max(...misses(0, 400))).toBeLessThanOrEqual(0.1);
+    const wide = misses(1, 400).filter((m) => m > 0.2).length / 400;
+    expect(wide).toBeGreaterThan(0.3);
+  });
+
+  it('refuses a scale outside [0, 10]', () => {
+    const t = resolveTaskDistribution({ releaseNoiseScale: -1 });
+    expect(validateTaskDistribution(t)).toContain(
+      'task.releaseNoiseScale must be from 0 to 10, got -1',
     );
   });
 });
