@@ -36,10 +36,16 @@ def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
     if task == "catch":
         caught = np.array([bool(i.get("caught", False)) for i in ends])
         h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
+        # How far the catches end from the throw env's starts (catch-v3, src/env/handover.ts).
+        d = np.array([float(i["handoverDistance"]) for i in ends if "handoverDistance" in i])
+        cost = float(np.mean(d / (1 + d))) if d.size else 1.0
         return {
             "success": float(np.mean(caught)),
             "catch_height_error_m": float(np.mean(h)) if h else float("nan"),
-            "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0),
+            "handover_distance": float(np.mean(d)) if d.size else float("nan"),
+            "handover_inside": float(np.mean(d == 0)) if d.size else float("nan"),
+            # A whole handover cost (1) weighs as 1 % of success: catching comes first.
+            "score": float(np.mean(caught)) - 0.1 * (float(np.mean(h)) if h else 1.0) - 0.01 * cost,
         }
     ok = np.array([bool(i.get("success", False)) for i in ends])
     return {"success": float(np.mean(ok)), "score": float(np.mean(ok))}
