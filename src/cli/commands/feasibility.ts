@@ -6,7 +6,6 @@
 import { parseArgs, printJsonLine, UsageError } from '../args';
 import { renderIssues, parseSiteswap } from '../../siteswap/index';
 import { checkSessionOptions } from '../../control/index';
-import { loadReferencePolicies } from '../../control/policyLoader';
 import {
   checkFeasibilitySettings,
   defaultFeasibilitySettings,
@@ -17,7 +16,7 @@ import {
   type FeasibilitySettings,
 } from '../../control/feasibilityReport';
 import { MAX_GRID_SIDE, type TempoCellStatus } from '../../control/tempoMap';
-import { loadPolicyFolder } from '../policyFolder';
+import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';
 import { parseGridList } from './tempoGrid';
 
 const D = defaultFeasibilitySettings();
@@ -193,23 +192,14 @@ export async function run(argv: string[]): Promise<number> {
       USAGE,
     );
   const pattern = positional[0];
-  const controller = String(flags.controller);
-  if (controller !== 'learned' && controller !== 'reference')
-    throw new UsageError(`--controller must be learned or reference, got "${controller}"`, USAGE);
+  const controller = controllerFlag(flags.controller, USAGE);
   const options = {
     handPeriodS: Number(flags.period),
     dwellRatio: Number(flags.dwell),
     windMps2: Number(flags.wind),
   };
   const badOptions = checkSessionOptions(options);
-  if (badOptions)
-    throw new UsageError(
-      badOptions
-        .replace('hand period', '--period')
-        .replace('dwell ratio', '--dwell')
-        .replace('wind', '--wind'),
-      USAGE,
-    );
+  if (badOptions) throw new UsageError(optionProblemAsFlags(badOptions), USAGE);
   const settings = settingsFrom(flags);
   const bench = flags.bench === undefined ? 0 : Number(flags.bench);
   if (flags.bench !== undefined && !(Number.isInteger(bench) && bench >= 1 && bench <= 20))
@@ -225,17 +215,11 @@ export async function run(argv: string[]): Promise<number> {
     return 1;
   }
   const t0 = performance.now();
-  const loaded =
-    controller === 'learned'
-      ? await loadPolicyFolder(String(flags.policies))
-      : loadReferencePolicies();
+  const loaded = await controllerPolicies(controller, String(flags.policies));
   if (!loaded.ok) {
-    const message =
-      controller === 'learned'
-        ? `${loaded.message}; train and export them (docs/training.md) or use --controller reference`
-        : loaded.message;
-    if (json) printJsonLine({ pattern, controller, verdict: 'no-policy', reasons: [message] });
-    else process.stderr.write(`cascade feasibility: ${message}\n`);
+    if (json)
+      printJsonLine({ pattern, controller, verdict: 'no-policy', reasons: [loaded.message] });
+    else process.stderr.write(`cascade feasibility: ${loaded.message}\n`);
     return 1;
   }
   const loadSeconds = (performance.now() - t0) / 1000;

@@ -6,8 +6,7 @@
 import { parseArgs, printJsonLine, UsageError } from '../args';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
 import { checkSessionOptions } from '../../control/index';
-import { loadReferencePolicies } from '../../control/policyLoader';
-import { loadPolicyFolder } from '../policyFolder';
+import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';
 import { parseGridList, runTempoGrid } from './tempoGrid';
 import {
   judgeJuggle,
@@ -145,9 +144,7 @@ export async function run(argv: string[]): Promise<number> {
     const bad = checkSessionOptions({ handPeriodS, dwellRatio, windMps2: 0 });
     if (bad) throw new UsageError(`tempo grid: ${bad}`, USAGE);
   }
-  const controller = String(flags.controller);
-  if (controller !== 'learned' && controller !== 'reference')
-    throw new UsageError(`--controller must be learned or reference, got "${controller}"`, USAGE);
+  const controller = controllerFlag(flags.controller, USAGE);
   const each = Number(flags.each);
   // Less than one 10 ms control step would juggle nothing and call it sustained.
   if (!(each >= MIN_SECONDS))
@@ -183,39 +180,23 @@ export async function run(argv: string[]): Promise<number> {
     seed: Number(flags.seed),
   };
   const badOptions = checkSessionOptions(options);
-  if (badOptions)
-    throw new UsageError(
-      badOptions
-        .replace('hand period', '--period')
-        .replace('dwell ratio', '--dwell')
-        .replace('wind', '--wind')
-        .replace('noise scale', '--noise')
-        .replace(/^seed/, '--seed'),
-      USAGE,
-    );
+  if (badOptions) throw new UsageError(optionProblemAsFlags(badOptions), USAGE);
   const early = notationVerdict({ patterns: positional, controller, options });
   if (early) {
     if (json) printJsonLine(early);
     else process.stderr.write(humanReport(early) + '\n');
     return 1;
   }
-  const loaded =
-    controller === 'learned'
-      ? await loadPolicyFolder(String(flags.policies))
-      : loadReferencePolicies();
+  const loaded = await controllerPolicies(controller, String(flags.policies));
   if (!loaded.ok) {
-    const message =
-      controller === 'learned'
-        ? `${loaded.message}; train and export them (docs/training.md) or use --controller reference`
-        : loaded.message;
     if (json)
       printJsonLine({
         patterns: positional,
         controller,
         verdict: 'no-policy',
-        reasons: [message],
+        reasons: [loaded.message],
       });
-    else process.stderr.write(`cascade juggle: ${message}\n`);
+    else process.stderr.write(`cascade juggle: ${loaded.message}\n`);
     return 1;
   }
   const request = {
