@@ -18,6 +18,28 @@ export { HUMAN_EXECUTION_NOISE, NOISE_CAP_SD, type ExecutionNoiseParams };
 /** The largest noise scale accepted (10 × the human default already drops nearly every throw). */
 export const MAX_NOISE_SCALE = 10;
 
+/** The scale of the documented human default: HUMAN_EXECUTION_NOISE as it stands. */
+export const HUMAN_NOISE_SCALE = 1;
+
+/**
+ * The noise scale the CLI's `juggle` and the app (page, embed, element) juggle with unless told
+ * otherwise: the human default (issue 12). The library's session default stays 0, the perfect
+ * machine (`defaultSessionOptions`), so an embedder gets the deterministic juggler unless it asks.
+ */
+export const USER_DEFAULT_NOISE_SCALE = HUMAN_NOISE_SCALE;
+
+/** "human noise ×1.5", or "perfect machine" at scale 0: the scale in words. */
+export function noiseScaleWords(scale: number): string {
+  return scale === 0 ? 'perfect machine' : `human noise ×${Math.round(scale * 1000) / 1000}`;
+}
+
+/** "human noise ×1, seed 7", or "perfect machine, no execution noise": how a run was juggled. */
+export function noiseWords(scale: number, seed: number): string {
+  return scale === 0
+    ? `${noiseScaleWords(0)}, no execution noise`
+    : `${noiseScaleWords(scale)}, seed ${seed}`;
+}
+
 /** Why `scale` cannot be a noise scale, or null when it can. */
 export function checkNoiseScale(scale: number): string | null {
   if (!(Number.isFinite(scale) && scale >= 0 && scale <= MAX_NOISE_SCALE))

@@ -19,11 +19,18 @@ export { Director } from './director';
 export type { PolicyNotice } from './supervisedPolicy';
 export { SupervisedDirector } from './supervisedSession';
 export { describePattern, unsupportedReason, type Verdict } from './verdict';
+export {
+  checkNoiseSeed,
+  MAX_NOISE_SCALE,
+  noiseScaleWords,
+  noiseWords,
+  USER_DEFAULT_NOISE_SCALE,
+} from './executionNoise';
 
 /**
  * Thesis Table 1 hand period and the thesis's dwell ratio; no wind; no execution noise (noiseScale
- * absent, i.e. 0; issue 12 asks for the human default, 1, to become the default: left to a later
- * change, since it moves every published figure).
+ * absent, i.e. 0: the deterministic machine for whoever embeds the session). The CLI and the app
+ * juggle with the human default instead (USER_DEFAULT_NOISE_SCALE; docs/feasibility.md).
  */
 export function defaultSessionOptions(): SessionOptions {
   return { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: 0 };

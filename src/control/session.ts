@@ -18,8 +18,8 @@ export interface SessionOptions {
    */
   aimIntoWind?: boolean;
   /**
-   * Execution noise at the release (docs/feasibility.md): 0 (the default for now) is the perfect
-   * machine, 1 the documented human default, up to 10.
+   * Execution noise at the release (docs/feasibility.md): 0 (the session's default) is the perfect
+   * machine, 1 the documented human default (what the CLI and the app use), up to 10.
    */
   noiseScale?: number;
   /** Seed of the execution noise (a whole number, 0 to 2^32 - 1; default 0): same seed, same run. */

@@ -44,7 +44,7 @@ describe('cli juggle', () => {
     expect(lines).toHaveLength(1);
     const j = JSON.parse(lines[0]);
     for (const k of CONTRACT_KEYS) expect(j).toHaveProperty(k);
-    expect(j.noiseScale).toBe(0); // no execution noise by default (docs/feasibility.md)
+    expect(j.noiseScale).toBe(1); // the human execution noise by default (docs/feasibility.md)
     expect(j.seed).toBe(0);
     expect(j.patterns).toEqual(['3']);
     expect(j.verdict).toBe('sustained');
@@ -104,7 +104,7 @@ describe('cli juggle', () => {
       const human = juggle(['3', '--seconds', '0.5', '--policies', dir]);
       expect(human.code).toBe(1);
       expect(human.stderr).toMatch(
-        /^3: \w+ \(learned controller; the reference controller took over the catch at \d+\.\d\d s\)\n/,
+        /^3: \w+ \(learned controller; human noise ×1, seed 0; the reference controller took over the catch at \d+\.\d\d s\)\n/,
       );
       // A tempo grid does not count the cell as sustained by the learned policies.
       const grid = juggle(
@@ -124,10 +124,13 @@ describe('cli juggle', () => {
   });
 
   it('runs a tempo grid: one line per cell, reach from the release speeds, a summary', () => {
+    // The policies' tempo coverage, measured without execution noise.
     const r = juggle(
       ['3', 'e', '--grid-periods', '0.5', '--grid-dwells', '0.7', '--seconds', '2'].concat([
         '--controller',
         'reference',
+        '--noise',
+        '0',
         '--json',
       ]),
     );
@@ -139,7 +142,12 @@ describe('cli juggle', () => {
     expect(lines[0]).toMatchObject({ patterns: ['3'], withinReach: true, verdict: 'sustained' });
     // A 14 needs 15.5 m/s at a 0.5 s hand period: beyond the body's reach, so not counted.
     expect(lines[1]).toMatchObject({ patterns: ['e'], withinReach: false, handPeriodS: 0.5 });
-    expect(lines[2].grid).toMatchObject({ cells: 2, withinReach: 1, sustainedWithinReach: 1 });
+    expect(lines[2].grid).toMatchObject({
+      cells: 2,
+      withinReach: 1,
+      sustainedWithinReach: 1,
+      noiseScale: 0,
+    });
     expect(r.code).toBe(0);
     expect(parseGridList('0.35, 0.5,0.8')).toEqual([0.35, 0.5, 0.8]);
     expect(parseGridList('0.35,x')).toBeNull();

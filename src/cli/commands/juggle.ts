@@ -1,20 +1,20 @@
 // `cli juggle PATTERN... [--each S] [--seconds S] [--wind A] [--controller learned|reference]
-// [--json]`: runs the physics juggler headless and prints the verdict (docs/design.md).
+// [--noise S] [--seed N] [--json]`: runs the physics juggler headless, with the human execution
+// noise unless told otherwise, and prints the verdict (docs/design.md, docs/feasibility.md).
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, no learned policy could be loaded or one failed while juggling (the
 // reference controller then finished its role: policyNotices); 2 for bad arguments.
 import { parseArgs, printJsonLine, UsageError } from '../args';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
-import { checkSessionOptions } from '../../control/index';
+import { checkSessionOptions, noiseWords, USER_DEFAULT_NOISE_SCALE } from '../../control/index';
 import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';
-import { parseGridList, runTempoGrid } from './tempoGrid';
+import { parseGridList, runTempoGrid, type CliJuggleRequest } from './tempoGrid';
 import {
   judgeJuggle,
   lastReason,
   notationVerdict,
   sustainedAsAsked,
   type JuggleReport,
-  type JuggleRequest,
 } from '../../control/verdictRun';
 
 /** The shortest juggle: one control step, s. */
@@ -32,8 +32,9 @@ tossed in or put away when the count changes).
   --controller C     learned (default; the ONNX policies in policies/) or reference (scripted)
   --period S         hand period, s (default 0.5, thesis Table 1)
   --dwell R          dwell ratio (default 0.7)
-  --noise SCALE      execution noise at the release: 0 (default) none, 1 the human default
-                     (docs/feasibility.md), up to 10
+  --noise SCALE      execution noise at the release, as a multiple of the human default
+                     (docs/feasibility.md): default ${USER_DEFAULT_NOISE_SCALE} (human), 0 the perfect machine (no
+                     noise), up to 10; sweeps and grids too (measure the policies with --noise 0)
   --seed N           seed of the execution noise (default 0; only matters with --noise > 0):
                      the same seed gives the same run bit for bit
   --policies DIR     where catch.onnx/throw.onnx and their .json live (default policies)
@@ -55,18 +56,21 @@ for its role; the report says so (policyNotices) and the exit status is 1.
 Exit status: 0 sustained, 1 dropped / invalid / not possible in this body / no policy / a policy
 failed, 2 bad arguments.`;
 
-/** "(learned controller)", or what took over from it: "(learned controller; the reference ...)". */
+/**
+ * "(learned controller; human noise ×1, seed 0)", and what took over from the controller:
+ * "(learned controller; human noise ×1, seed 0; the reference controller took over ...)".
+ */
 function controllerText(r: JuggleReport): string {
   const replaced = r.policyNotices.map(
     (n) => `the reference controller took over the ${n.role} at ${n.timeS.toFixed(2)} s`,
   );
-  return `(${[`${r.controller} controller`, ...replaced].join('; ')})`;
+  const noise = noiseWords(r.noiseScale, r.seed);
+  return `(${[`${r.controller} controller`, noise, ...replaced].join('; ')})`;
 }
 
 function humanReport(r: JuggleReport): string {
-  const noise = r.noiseScale > 0 ? ` (execution noise ${r.noiseScale}, seed ${r.seed})` : '';
   const lines = [
-    `${r.patterns.join(' -> ')}: ${r.verdict.toUpperCase()} ${controllerText(r)}${noise}`,
+    `${r.patterns.join(' -> ')}: ${r.verdict.toUpperCase()} ${controllerText(r)}`,
     ...r.reasons.map((x) => `  - ${x}`),
   ];
   if (r.simSeconds > 0)
@@ -86,7 +90,7 @@ export async function run(argv: string[]): Promise<number> {
       controller: { type: 'string', default: 'learned' },
       period: { type: 'number', default: 0.5 },
       dwell: { type: 'number', default: 0.7 },
-      noise: { type: 'number', default: 0 },
+      noise: { type: 'number', default: USER_DEFAULT_NOISE_SCALE },
       seed: { type: 'number', default: 0 },
       policies: { type: 'string', default: 'policies' },
       json: { type: 'boolean', default: false },
@@ -218,7 +222,7 @@ export async function run(argv: string[]): Promise<number> {
 async function runSweep(
   patterns: string[],
   seconds: number,
-  request: Omit<JuggleRequest, 'patterns' | 'totalS'>,
+  request: CliJuggleRequest,
   json: boolean,
 ): Promise<number> {
   const failures: { pattern: string; verdict: string; reason: string }[] = [];
@@ -237,6 +241,8 @@ async function runSweep(
       patterns: patterns.length,
       seconds,
       controller: request.controller,
+      noiseScale: request.options.noiseScale,
+      seed: request.options.seed,
       sustained,
       fraction: patterns.length ? sustained / patterns.length : 0,
       wallSeconds: (performance.now() - t0) / 1000,
@@ -246,7 +252,7 @@ async function runSweep(
   if (json) printJsonLine(summary);
   else
     process.stderr.write(
-      `${sustained} of ${patterns.length} sustained ${seconds} s (${(100 * summary.sweep.fraction).toFixed(1)} %)\n`,
+      `${sustained} of ${patterns.length} sustained ${seconds} s (${(100 * summary.sweep.fraction).toFixed(1)} %; ${noiseWords(request.options.noiseScale, request.options.seed)})\n`,
     );
   return failures.length === 0 ? 0 : 1;
 }

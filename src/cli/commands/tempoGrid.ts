@@ -1,7 +1,8 @@
 // `juggle PATTERN... --grid-periods LIST --grid-dwells LIST`: every pattern at every hand period
 // and dwell ratio of the grid, alone for --seconds, and how many of the cells the body can reach
 // (every throw's release speed within BODY_REACH_MPS) were sustained. The tempo coverage check of
-// the learned policies (docs/RESULTS.md, "Tempo coverage").
+// the learned policies (docs/RESULTS.md, "Tempo coverage"); like every juggle it has the human
+// execution noise unless given --noise 0, which measures the policies alone.
 import { printJsonLine } from '../args';
 import { parseSiteswap } from '../../siteswap/index';
 import { BODY_REACH_MPS } from '../../control/directorTargets';
@@ -12,7 +13,14 @@ import {
   sustainedAsAsked,
   type JuggleRequest,
 } from '../../control/verdictRun';
+import { noiseWords } from '../../control/index';
+import type { SessionOptions } from '../../control/session';
 import { defaultJugglerDef } from '../../sim/index';
+
+/** A sweep's or grid's juggle, its execution noise always given (the summaries say which). */
+export type CliJuggleRequest = Omit<JuggleRequest, 'patterns' | 'totalS'> & {
+  options: SessionOptions & { noiseScale: number; seed: number };
+};
 
 export interface GridCell {
   pattern: string;
@@ -39,7 +47,7 @@ export async function runTempoGrid(
   periods: number[],
   dwells: number[],
   seconds: number,
-  request: Omit<JuggleRequest, 'patterns' | 'totalS'>,
+  request: CliJuggleRequest,
   json: boolean,
 ): Promise<number> {
   const def = defaultJugglerDef();
@@ -83,6 +91,8 @@ export async function runTempoGrid(
       sustainedBeyondReach: cells.filter((c) => !c.withinReach && c.sustained).length,
       seconds,
       controller: request.controller,
+      noiseScale: request.options.noiseScale,
+      seed: request.options.seed,
       wallSeconds: (performance.now() - t0) / 1000,
       failures: reachable.filter((c) => !c.sustained),
     },
@@ -90,7 +100,7 @@ export async function runTempoGrid(
   if (json) printJsonLine(summary);
   else
     process.stderr.write(
-      `${sustained.length} of ${reachable.length} cells within reach sustained ${seconds} s (${(100 * summary.grid.fraction).toFixed(1)} %)\n`,
+      `${sustained.length} of ${reachable.length} cells within reach sustained ${seconds} s (${(100 * summary.grid.fraction).toFixed(1)} %; ${noiseWords(request.options.noiseScale, request.options.seed)})\n`,
     );
   return summary.grid.failures.length === 0 ? 0 : 1;
 }
