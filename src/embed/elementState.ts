@@ -12,6 +12,8 @@ export const SETTING_ATTRIBUTES = [
   'period',
   'dwell',
   'wind',
+  'noise',
+  'seed',
   'speed',
   'trails',
   'controller',

@@ -2,13 +2,13 @@
 // start on the reference controller at once, switch to the learned policies when they load; the
 // pattern's robustness margin (the compact form of the app's difficulty check) from a worker.
 import type { PolicyRole } from '../control/policy';
-import type { SessionOptions } from '../control/session';
 import type { Pattern } from '../siteswap/types';
 import { BallColours } from '../ui/ballColours';
 import {
   createSession,
   parsePattern,
   referenceController,
+  sessionOptionsOf,
   unsupportedReason,
   type Controller,
 } from '../ui/jugglerFactory';
@@ -93,11 +93,6 @@ export class MiniJuggler {
     return this.settings.pattern;
   }
 
-  private options(): SessionOptions {
-    const s = this.settings;
-    return { handPeriodS: s.handPeriodS, dwellRatio: s.dwellRatio, windMps2: s.windMps2 };
-  }
-
   /** The asked pattern, or the default (with a notice) when it is not valid. */
   private choosePattern(): Pattern | null {
     let parsed = parsePattern(this.settings.pattern);
@@ -126,7 +121,7 @@ export class MiniJuggler {
     this.colours.setSchedule(pattern.schedule);
     this.colours.reset();
     const controller = this.learned ?? this.reference;
-    const created = createSession(pattern, this.options(), controller);
+    const created = createSession(pattern, sessionOptionsOf(this.settings), controller);
     if (!created.ok) {
       this.hooks.notice(created.message);
       return;
@@ -165,7 +160,7 @@ export class MiniJuggler {
     const learned = this.settings.controller === 'learned' && this.policiesBase !== null;
     const run = startFeasibility({
       pattern: this.juggled.input,
-      options: this.options(),
+      options: sessionOptionsOf(this.settings),
       controller: learned ? 'learned' : 'reference',
       settings: defaultFeasibilitySettings(),
       jobs: [{ kind: 'margin' }],

@@ -13,7 +13,7 @@ import { byId, showNotice } from './dom';
 import { ExportPanel } from './exportPanel';
 import { DifficultyPanel } from './difficultyPanel';
 import { FeasibilityPanel } from './feasibilityPanel';
-import { parsePattern } from './jugglerFactory';
+import { parsePattern, sessionOptionsOf } from './jugglerFactory';
 import { JugglerRunner, type RunnerFrame } from './jugglerRunner';
 import { loadWithProgress, showControllerBadge } from './learnedPolicies';
 import { bindLibraryPanel } from './libraryPanel';
@@ -62,17 +62,13 @@ export class CascadeApp {
     bindLibraryPanel();
     this.workbench = new Workbench({
       juggle: (text) => this.jugglePattern(text),
-      options: () => ({
-        handPeriodS: this.settings.handPeriodS,
-        dwellRatio: this.settings.dwellRatio,
-        windMps2: this.settings.windMps2,
-      }),
+      options: () => sessionOptionsOf(this.settings),
     });
     this.field.value = this.settings.pattern;
     this.juggler = new SessionLifecycle(this.settings, this.validate() ?? this.linkFallback(), {
       notice: showNotice,
       started: (session, pattern) => {
-        this.panel.started(pattern);
+        this.panel.started(pattern, this.settings);
         this.assessDifficulty(pattern);
         this.workbench.running(pattern);
         this.runner.setSession(session);
@@ -105,11 +101,7 @@ export class CascadeApp {
   private assessDifficulty(pattern: Pattern): void {
     this.difficulty.assess(
       pattern.input,
-      {
-        handPeriodS: this.settings.handPeriodS,
-        dwellRatio: this.settings.dwellRatio,
-        windMps2: this.settings.windMps2,
-      },
+      sessionOptionsOf(this.settings),
       this.settings.controller,
     );
   }
@@ -118,11 +110,7 @@ export class CascadeApp {
   private clipSource(): ClipSource {
     return {
       pattern: () => this.juggler.session?.currentPattern() ?? null,
-      options: () => ({
-        handPeriodS: this.settings.handPeriodS,
-        dwellRatio: this.settings.dwellRatio,
-        windMps2: this.settings.windMps2,
-      }),
+      options: () => sessionOptionsOf(this.settings),
       controller: () => this.juggler.activeController(),
       view: () => this.runner.view,
       trails: () => this.settings.trails,

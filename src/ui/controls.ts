@@ -1,11 +1,16 @@
 // The page's controls wired to the juggler: the pattern field and examples, play/pause and single
-// step, the speed, hand period, dwell and wind sliders, view and trails, add/remove ball, restart,
-// the controller choice, and the share and embed buttons. The settings object is the page's own.
-import { copyText, byId } from './dom';
+// step, the speed, hand period, dwell, wind and noise sliders, the noise seed, view and trails,
+// add/remove ball, restart, the controller choice, and the share and embed buttons. The settings
+// object is the page's own.
+import { noiseScaleWords } from '../control/executionNoise';
+import { copyText, byId, showNotice } from './dom';
 import { EXAMPLE_PATTERNS } from './examples';
 import type { JugglerRunner } from './jugglerRunner';
 import type { PatternField } from './patternField';
-import type { AppSettings } from './urlState';
+import { MAX_SEED, NOISE_SCALE_RANGE, parseSeed, type AppSettings } from './urlState';
+
+/** Seeds the "New seed" button picks from (short enough to read and type back). */
+const NEW_SEED_BELOW = 1_000_000;
 
 /** What the controls ask of the page. */
 export interface ControlActions {
@@ -82,7 +87,7 @@ export function bindControls(
       out.textContent = format(Number(el.value));
       if (live) actions.settingsChanged();
     });
-    // Hand period and dwell change the body's timing: they take effect on a fresh start.
+    // Hand period, dwell and noise change how the body juggles: they take effect on a fresh start.
     if (!live) el.addEventListener('change', () => actions.restart());
   };
   slider(
@@ -120,6 +125,22 @@ export function bindControls(
     true,
   );
 
+  const noise = byId<HTMLInputElement>('noise');
+  noise.min = String(NOISE_SCALE_RANGE.min);
+  noise.max = String(NOISE_SCALE_RANGE.max);
+  noise.step = String(NOISE_SCALE_RANGE.step);
+  slider(
+    'noise',
+    () => settings.noiseScale,
+    (v) => (settings.noiseScale = v),
+    (v) => {
+      const words = noiseScaleWords(v);
+      return words.charAt(0).toUpperCase() + words.slice(1);
+    },
+    false,
+  );
+  bindSeed(settings, actions);
+
   for (const radio of document.querySelectorAll<HTMLInputElement>('input[name="view"]')) {
     radio.checked = radio.value === settings.view;
     radio.addEventListener('change', () => {
@@ -152,5 +173,36 @@ export function bindControls(
   byId('copy-embed').addEventListener('click', () => {
     const text = byId<HTMLTextAreaElement>('embed-snippet').value;
     void copyText(text, 'embed-status');
+  });
+}
+
+/**
+ * The noise seed: a field (a whole number, checked as the URL's seed= is: a bad one is named in a
+ * notice, marked invalid and not used) and a button for a fresh one; either restarts the juggle.
+ */
+function bindSeed(settings: AppSettings, actions: ControlActions): void {
+  const field = byId<HTMLInputElement>('seed');
+  field.value = String(settings.seed);
+  const use = (seed: number): void => {
+    settings.seed = seed;
+    field.value = String(seed);
+    field.removeAttribute('aria-invalid');
+    actions.restart();
+  };
+  field.addEventListener('change', () => {
+    const seed = parseSeed(field.value);
+    if (seed !== null) {
+      use(seed);
+      return;
+    }
+    field.setAttribute('aria-invalid', 'true');
+    showNotice(
+      `Seed “${field.value.slice(0, 40)}” is not a whole number from 0 to ${MAX_SEED}; still juggling with seed ${settings.seed}.`,
+    );
+  });
+  byId('new-seed').addEventListener('click', () => {
+    let seed = settings.seed;
+    while (seed === settings.seed) seed = Math.floor(Math.random() * NEW_SEED_BELOW);
+    use(seed);
   });
 }

@@ -2,6 +2,7 @@
 // ladder diagram with its playhead, ball colours by orbit, the live counts and throw errors, the
 // velocity plot, the first drop's diagnosis and the latest pattern change.
 import type { BeatClock } from '../control/directorClock';
+import { noiseWords } from '../control/executionNoise';
 import type { SessionEvent } from '../control/session';
 import { describePattern, unsupportedReason } from '../control/verdict';
 import type { Pattern } from '../siteswap/types';
@@ -23,9 +24,12 @@ export class FeasibilityPanel {
   /** True while the ladder's beat 0 is the session's beat 0 (until the first pattern change). */
   private playheadKnown = true;
   private firstDropShown = false;
+  /** The execution noise the session juggles with (the verdict line says it). */
+  private noise = { noiseScale: 0, seed: 0 };
 
-  /** A fresh session on `pattern`: facts, ladder and playhead, and empty books. */
-  started(pattern: Pattern): void {
+  /** A fresh session on `pattern` with this noise: facts, ladder and playhead, and empty books. */
+  started(pattern: Pattern, noise: { noiseScale: number; seed: number }): void {
+    this.noise = { noiseScale: noise.noiseScale, seed: noise.seed };
     this.showPattern(pattern);
     this.colours.reset();
     this.plot.clear();
@@ -83,7 +87,13 @@ export class FeasibilityPanel {
     byId('f-period').textContent = `${pattern.period} beat${pattern.period === 1 ? '' : 's'}`;
     byId('f-kind').textContent = pattern.kind;
     byId('f-state').textContent = `${pattern.ground ? 'ground' : 'excited'} (${pattern.state})`;
-    byId('f-verdict').textContent = unsupportedReason(pattern) ?? describePattern(pattern);
+    const { noiseScale, seed } = this.noise;
+    const how =
+      noiseScale === 0
+        ? 'juggled by the perfect machine: no execution noise'
+        : `juggled with ${noiseWords(noiseScale, seed)}`;
+    byId('f-verdict').textContent =
+      unsupportedReason(pattern) ?? `${describePattern(pattern)}; ${how}.`;
     this.ladder.draw(pattern.schedule);
     this.colours.setSchedule(pattern.schedule);
   }

@@ -10,12 +10,24 @@ import type { JugglerSession, SessionOptions } from '../control/session';
 import { createReferencePolicies } from '../control/reference';
 import { parseSiteswap } from '../siteswap';
 import type { Pattern, Result, SiteswapIssue } from '../siteswap/types';
+import type { AppSettings } from './urlState';
 
 export type ControllerKind = 'learned' | 'reference';
 
 export interface Controller {
   kind: ControllerKind;
   policies: { catch: Policy; throw: Policy };
+}
+
+/** The session options of the page's settings: timing, wind, and the execution noise and seed. */
+export function sessionOptionsOf(settings: AppSettings): SessionOptions {
+  return {
+    handPeriodS: settings.handPeriodS,
+    dwellRatio: settings.dwellRatio,
+    windMps2: settings.windMps2,
+    noiseScale: settings.noiseScale,
+    seed: settings.seed,
+  };
 }
 
 export function parsePattern(text: string): Result<Pattern, SiteswapIssue> {

@@ -1,14 +1,15 @@
 // The page's juggler over its life: which controller drives it (the reference at once, the learned
-// policies once they arrive), fresh starts (new hand period, dwell or controller), switches to a
+// policies once they arrive), fresh starts (new hand period, dwell, noise, seed or controller), switches to a
 // parsed pattern, balls added and removed, and following the pattern the director juggles now.
 // No DOM: the page hears of each change through the hooks.
 import type { PolicyRole } from '../control/policy';
-import type { JugglerSession, SessionOptions } from '../control/session';
+import type { JugglerSession } from '../control/session';
 import type { Pattern } from '../siteswap/types';
 import {
   createSession,
   parsePattern,
   referenceController,
+  sessionOptionsOf,
   type Controller,
 } from './jugglerFactory';
 import type { ControllerState } from './learnedPolicies';
@@ -63,21 +64,17 @@ export class SessionLifecycle {
     };
   }
 
-  private options(): SessionOptions {
-    return {
-      handPeriodS: this.settings.handPeriodS,
-      dwellRatio: this.settings.dwellRatio,
-      windMps2: this.settings.windMps2,
-    };
-  }
-
   /**
    * Starts the settings' pattern from scratch with the current timing and controller. When it
    * cannot start (a pattern this body cannot juggle), one notice, and the last good pattern (or
    * the default) juggles instead: the page never stays without a juggler.
    */
   restart(): void {
-    const created = createSession(this.pattern, this.options(), this.activeController());
+    const created = createSession(
+      this.pattern,
+      sessionOptionsOf(this.settings),
+      this.activeController(),
+    );
     if (created.ok) {
       this.began(created.session, this.pattern);
       return;
@@ -90,7 +87,7 @@ export class SessionLifecycle {
     this.hooks.notice(`${created.message}; juggling ${fallback.input} instead.`);
     this.pattern = fallback;
     this.settings.pattern = fallback.input;
-    const again = createSession(fallback, this.options(), this.activeController());
+    const again = createSession(fallback, sessionOptionsOf(this.settings), this.activeController());
     if (!again.ok) {
       this.hooks.notice(again.message);
       return;

@@ -1,6 +1,7 @@
 // URL state of the app and the embed page: parse `?pattern=531&period=0.5&dwell=0.7&wind=0&view=3d`
 // (and Juggling Lab's `pattern=531;bps=5;dwell=1.3` form) into checked settings, and write them back.
 // Pure: no DOM. Bad or unknown parameters become human-readable notices and fall back to defaults.
+import { checkNoiseSeed, USER_DEFAULT_NOISE_SCALE } from '../control/executionNoise';
 
 export type ViewMode = '2d' | '3d';
 export type ControllerChoice = 'learned' | 'reference';
@@ -13,6 +14,10 @@ export interface AppSettings {
   dwellRatio: number;
   /** Horizontal wind acceleration on airborne balls, m/s². */
   windMps2: number;
+  /** Execution noise at the release: 0 the perfect machine, 1 the human default. */
+  noiseScale: number;
+  /** Seed of the execution noise: the same seed juggles the same run. */
+  seed: number;
   view: ViewMode;
   controller: ControllerChoice;
   /** Simulation speed relative to real time. */
@@ -25,6 +30,8 @@ export const DEFAULT_SETTINGS: Readonly<AppSettings> = {
   handPeriodS: 0.5,
   dwellRatio: 0.7,
   windMps2: 0,
+  noiseScale: USER_DEFAULT_NOISE_SCALE,
+  seed: 0,
   view: '2d',
   controller: 'learned',
   speed: 1,
@@ -36,6 +43,8 @@ export const HAND_PERIOD_RANGE_S = { min: 0.3, max: 1.0 } as const;
 export const DWELL_RATIO_RANGE = { min: 0.3, max: 0.9 } as const;
 export const WIND_RANGE_MPS2 = { min: -3, max: 3 } as const;
 export const SPEED_RANGE = { min: 0.1, max: 2 } as const;
+/** The noise slider's range and step (the session takes up to 10; more than 3 drops nearly all). */
+export const NOISE_SCALE_RANGE = { min: 0, max: 3, step: 0.25 } as const;
 /** Longest pattern text accepted from a URL (longer is almost certainly not a siteswap). */
 export const MAX_PATTERN_CHARS = 200;
 
@@ -46,7 +55,7 @@ export interface ParsedSettings {
 }
 
 interface NumberParam {
-  key: 'handPeriodS' | 'dwellRatio' | 'windMps2' | 'speed';
+  key: 'handPeriodS' | 'dwellRatio' | 'windMps2' | 'noiseScale' | 'speed';
   name: string;
   range: { min: number; max: number };
   unit: string;
@@ -56,6 +65,7 @@ const NUMBER_PARAMS: NumberParam[] = [
   { key: 'handPeriodS', name: 'period', range: HAND_PERIOD_RANGE_S, unit: ' s' },
   { key: 'dwellRatio', name: 'dwell', range: DWELL_RATIO_RANGE, unit: '' },
   { key: 'windMps2', name: 'wind', range: WIND_RANGE_MPS2, unit: ' m/s²' },
+  { key: 'noiseScale', name: 'noise', range: NOISE_SCALE_RANGE, unit: '× the human noise' },
   { key: 'speed', name: 'speed', range: SPEED_RANGE, unit: '×' },
 ];
 
@@ -64,6 +74,8 @@ const KNOWN_KEYS = new Set([
   'period',
   'dwell',
   'wind',
+  'noise',
+  'seed',
   'view',
   'controller',
   'speed',
@@ -90,6 +102,17 @@ function parseNumber(param: NumberParam, raw: string, notices: string[]): number
     return undefined;
   }
   return value;
+}
+
+/** The largest seed (seeds are 32-bit). */
+export const MAX_SEED = 0xffffffff;
+
+/** A seed written in decimal digits (the page's seed field too), or null when it is not one. */
+export function parseSeed(raw: string): number | null {
+  const text = raw.trim();
+  if (!/^\d{1,10}$/.test(text)) return null;
+  const seed = Number(text);
+  return checkNoiseSeed(seed) === null ? seed : null;
 }
 
 /**
@@ -189,6 +212,13 @@ export function parseSettings(
         notices.push(
           `controller=${quote(raw)} is not learned or reference; using ${settings.controller}.`,
         );
+    } else if (key === 'seed') {
+      const seed = parseSeed(raw);
+      if (seed === null)
+        notices.push(
+          `seed=${quote(raw)} is not a whole number from 0 to ${MAX_SEED}; using ${settings.seed}.`,
+        );
+      else settings.seed = seed;
     } else if (key === 'trails') {
       const v = raw.trim().toLowerCase();
       if (v === '1' || v === 'true' || v === 'on') settings.trails = true;
@@ -217,8 +247,8 @@ function encodeValue(value: string): string {
 
 /**
  * Query string for the settings: pattern, period, dwell, wind and view always (the documented
- * form), controller, speed and trails only when not the defaults. `parseSettings` of the result
- * gives back the same settings up to rounding to 3 decimals.
+ * form), noise, seed, controller, speed and trails only when not the defaults. `parseSettings` of
+ * the result gives back the same settings up to rounding to 3 decimals.
  */
 export function serializeSettings(settings: AppSettings): string {
   const d = DEFAULT_SETTINGS;
@@ -229,6 +259,9 @@ export function serializeSettings(settings: AppSettings): string {
     ['wind', short(settings.windMps2)],
     ['view', settings.view],
   ];
+  if (short(settings.noiseScale) !== short(d.noiseScale))
+    pairs.push(['noise', short(settings.noiseScale)]);
+  if (settings.seed !== d.seed) pairs.push(['seed', String(settings.seed)]);
   if (settings.controller !== d.controller) pairs.push(['controller', settings.controller]);
   if (short(settings.speed) !== short(d.speed)) pairs.push(['speed', short(settings.speed)]);
   if (settings.trails !== d.trails) pairs.push(['trails', settings.trails ? 'on' : 'off']);

@@ -250,6 +250,81 @@ describe('the app', () => {
     await page.close();
   });
 
+  it('the noise slider and the seed restart the juggle, say so, and live in the URL', async () => {
+    const page = await open('?pattern=531&controller=reference');
+    const debug = (what: 'stats' | 'settings') =>
+      page.evaluate(
+        (w) =>
+          (globalThis as unknown as { cascadeDebug: Record<string, () => unknown> }).cascadeDebug[
+            w
+          ](),
+        what,
+      );
+    const param = (name: string) => new URL(page.url()).searchParams.get(name);
+    const verdict = () => page.locator('#f-verdict').textContent();
+    await expect(page.locator('#noise-out').textContent()).resolves.toBe('Human noise ×1');
+    await expect(verdict()).resolves.toMatch(/; juggled with human noise ×1, seed 0\.$/);
+    expect(param('noise')).toBeNull(); // the default is not written
+    await page.getByRole('button', { name: 'Pause' }).click();
+    /** 3 s juggled from the fresh start just made (paused, so it stays at 0 s until stepped). */
+    const juggled = async () => {
+      await waitFrames(page, 2);
+      expect((await debugSnapshot(page))!.timeS).toBe(0);
+      await page.evaluate(() =>
+        (
+          globalThis as unknown as { cascadeDebug: { timeSteps(n: number): Promise<number> } }
+        ).cascadeDebug.timeSteps(300),
+      );
+      return { balls: (await debugSnapshot(page))!.balls, stats: await debug('stats') };
+    };
+    await page.getByRole('button', { name: 'Restart' }).click();
+    const human = await juggled();
+    await page.getByRole('button', { name: 'Restart' }).click();
+    expect(await juggled()).toEqual(human); // the same seed, the same run bit for bit
+
+    const noise = page.locator('#noise');
+    await noise.focus();
+    await noise.press('Home');
+    await expect.poll(() => param('noise')).toBe('0');
+    await expect(page.locator('#noise-out').textContent()).resolves.toBe('Perfect machine');
+    await expect(verdict()).resolves.toMatch(
+      /; juggled by the perfect machine: no execution noise\.$/,
+    );
+    const perfect = await juggled();
+    expect(perfect.balls).not.toEqual(human.balls);
+    for (let k = 0; k < 4; k++) await noise.press('ArrowRight'); // 0.25 a step, back to 1
+    await expect.poll(() => param('noise')).toBeNull();
+    expect(await juggled()).toEqual(human);
+
+    const seed = page.getByLabel('Seed', { exact: true });
+    await seed.fill('42');
+    await seed.press('Tab');
+    await expect.poll(() => param('seed')).toBe('42');
+    await expect(verdict()).resolves.toMatch(/seed 42\.$/);
+    expect((await juggled()).balls).not.toEqual(human.balls);
+    await seed.fill('x1');
+    await seed.press('Tab');
+    await expect(page.locator('#notices').textContent()).resolves.toContain(
+      'Seed “x1” is not a whole number from 0 to 4294967295; still juggling with seed 42.',
+    );
+    await expect(seed.getAttribute('aria-invalid')).resolves.toBe('true');
+    await expect(debug('settings')).resolves.toMatchObject({ noiseScale: 1, seed: 42 });
+    await page.getByRole('button', { name: 'New seed' }).click();
+    await expect.poll(() => param('seed')).not.toBe('42');
+    await expect(seed.getAttribute('aria-invalid')).resolves.toBeNull();
+    await expect(seed.inputValue()).resolves.toBe(param('seed'));
+    await page.close();
+
+    // A bad noise or seed in a link: one sentence each, the defaults, the rest kept.
+    const bad = await open('?pattern=441&noise=9&seed=-1');
+    const notices = await bad.locator('#notices').textContent();
+    expect(notices).toContain('noise=“9” is outside 0–3× the human noise; using the default.');
+    expect(notices).toContain('seed=“-1” is not a whole number from 0 to 4294967295; using 0.');
+    await expect(bad.locator('#noise-out').textContent()).resolves.toBe('Human noise ×1');
+    await expect(bad.getByLabel('Siteswap').inputValue()).resolves.toBe('441');
+    await bad.close();
+  });
+
   it('logged no console errors on any page', () => {
     expect(b.errors).toEqual([]);
   });

@@ -29,6 +29,20 @@ describe('<cascade-juggler> settings', () => {
     expect(r.settings.pattern).toBe('97531');
     expect(r.notices).toEqual([expect.stringMatching(/^period=.*not a number/)]);
   });
+
+  it('juggles with the human noise unless noise= and seed= say otherwise, checked the same way', () => {
+    expect(settingsOf({ pattern: '531' }).settings).toMatchObject({ noiseScale: 1, seed: 0 });
+    expect(settingsOf({ noise: '0', seed: '9' })).toEqual({
+      settings: expect.objectContaining({ noiseScale: 0, seed: 9 }),
+      notices: [],
+    });
+    const bad = settingsOf({ noise: '12', seed: '-4', pattern: '441' });
+    expect(bad.settings).toMatchObject({ pattern: '441', noiseScale: 1, seed: 0 });
+    expect(bad.notices).toEqual([
+      'noise=“12” is outside 0–3× the human noise; using the default.',
+      'seed=“-4” is not a whole number from 0 to 4294967295; using 0.',
+    ]);
+  });
 });
 
 describe('<cascade-juggler> badge', () => {
