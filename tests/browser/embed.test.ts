@@ -105,6 +105,10 @@ ${elements}
     `<cascade-juggler pattern="3" view="2d" controller="learned" policies="./policies-nan/" ${small}></cascade-juggler>`,
   );
   elementPage(
+    'noise.html',
+    `<cascade-juggler pattern="3" view="2d" noise="12" seed="5" ${small}></cascade-juggler>`,
+  );
+  elementPage(
     'restarts.html',
     `<cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>
 <cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>`,
@@ -270,6 +274,52 @@ describe('embedding', () => {
     await expect
       .poll(() => shadowText(docs, 0, '.margin'), { timeout: 90_000 })
       .toMatch(/^noise margin (≥ |< )?\d+\.\d+×$|^noise margin drops$/);
+    await docs.close();
+  });
+
+  it("embed.html and <cascade-juggler> take noise and seed, checked like the app's URL", async () => {
+    const page = await b.context.newPage();
+    await page.goto(`${b.baseUrl}embed.html?pattern=3&noise=0&seed=7`);
+    await waitFrames(page, 5);
+    const full = new URL((await page.locator('#open-full').getAttribute('href'))!);
+    expect([full.searchParams.get('noise'), full.searchParams.get('seed')]).toEqual(['0', '7']);
+    expect(await page.locator('#notices').textContent()).toBe('');
+    await page.goto(`${b.baseUrl}embed.html?pattern=3&noise=lots`);
+    await expect(page.locator('#notices').textContent()).resolves.toBe(
+      'noise=“lots” is not a number; using the default.',
+    );
+    await page.close();
+
+    const docs = await b.context.newPage();
+    await docs.goto(`${docsUrl}noise.html`);
+    await waitElementFrames(docs, 0, 5);
+    const settings = () =>
+      docs.evaluate(() => {
+        const el = document.querySelector('cascade-juggler') as unknown as {
+          settings(): { settings: { noiseScale: number; seed: number } };
+        };
+        return el.settings().settings;
+      });
+    // noise="12" is refused with one sentence: the human default, and the seed as given.
+    expect(await shadowText(docs, 0, '.notice')).toBe(
+      'noise=“12” is outside 0–3× the human noise; using the default.',
+    );
+    expect(await settings()).toMatchObject({ noiseScale: 1, seed: 5 });
+    // A new noise restarts the element (its frame count starts again) without the notice.
+    await waitElementFrames(docs, 0, 30);
+    const [before, after] = await docs.evaluate(async () => {
+      const el = document.querySelector('cascade-juggler') as unknown as HTMLElement & {
+        frames: number;
+      };
+      const was = el.frames;
+      el.setAttribute('noise', '0');
+      await new Promise((ok) => setTimeout(ok, 50));
+      return [was, el.frames];
+    });
+    expect(after).toBeLessThan(before);
+    await expect.poll(() => shadowText(docs, 0, '.notice')).toBe('');
+    expect(await settings()).toMatchObject({ noiseScale: 0, seed: 5 });
+    await waitElementFrames(docs, 0, 5);
     await docs.close();
   });
 
