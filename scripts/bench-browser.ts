@@ -167,8 +167,10 @@ async function main(): Promise<number> {
     }
     const cdp = await b.context.newCDPSession(page);
     await cdp.send('Performance.enable');
+    // noise=0: the perfect machine, so the 9 balls stay up and the frames time a full juggle (at
+    // the app's default, the human noise, a 9 soon drops balls and the loop has less to do).
     await page.goto(
-      `${b.baseUrl}?pattern=${encodeURIComponent(pattern)}&controller=${controller}&speed=${speed}`,
+      `${b.baseUrl}?pattern=${encodeURIComponent(pattern)}&controller=${controller}&speed=${speed}&noise=0`,
     );
     await page.waitForFunction(() => 'cascadeDebug' in globalThis);
     // Let the policies load and the first start-up throws settle before measuring.
