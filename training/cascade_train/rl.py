@@ -107,8 +107,11 @@ class RLSettings:
 # The reward each task learns from (on top of the env's thesis defaults; effort off: under the
 # thesis weights, holding still scores better than doing the task, see docs/training.md).
 RECIPE_REWARDS: dict[str, dict[str, float]] = {
-    # catch: −1 for a miss; on a catch −|Δy|·(1 + 10); shaping −0.2·|palm − crossing| (m) per step.
-    "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2},
+    # catch: −1 for a miss; on a catch −|Δy|·(1 + 10) and −0.5·d/(1 + d), d how far the arm ends
+    # outside the throw env's starts (src/env/handover.ts: the throw takes the arm from there;
+    # without it the learned catch ended turned and spinning, and 66 of the 1095 sweep patterns
+    # dropped a 9 thrown from there, against 10 with it); shaping −0.2·|palm − crossing| (m) per step.
+    "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2, "handover": 0.5},
     # throw: at release −3·ln(1 + a/0.02), a the AIMED relative velocity error (against the velocity
     # that lands on the catch point from where the ball was actually released), and
     # −ln(1 + d/0.02 m), d the distance from the throw point (the catch that follows starts from
