@@ -19,6 +19,8 @@ import {
 import type { DirectorTransition } from './directorTransition';
 import type { DirectorWorld } from './directorWorld';
 import type { ExecutionNoise } from './executionNoise';
+import { handoverDistance, handoverStateOfObservation } from '../env/handover';
+import { defaultTaskDistribution } from '../env/tasks';
 import { unsupportedReason } from './verdict';
 import { diagnoseDrop, handName, type DropDiagnosis, type ThrowRecord } from './verdictDiagnosis';
 
@@ -130,6 +132,9 @@ interface NextEntryCache {
   entry: PlannedThrow | null;
 }
 
+/** The throw starts the handover distance is measured against: the throw env's default ones. */
+const HANDOVER_TASK = defaultTaskDistribution();
+
 function emptyError() {
   return { sum: 0, n: 0, max: 0 };
 }
@@ -184,6 +189,10 @@ export class Director implements JugglerSession {
   private readonly throwError = emptyError();
   private readonly throwAimedError = emptyError();
   private readonly catchError = emptyError();
+  private readonly handover = emptyError();
+  private handoversInside = 0;
+  /** Whether each hand was in throw mode on the previous control step (a throw begins after not). */
+  private readonly wasThrowing: [boolean, boolean] = [false, false];
   private fault: string | null = null;
   private readonly catchObs: Float32Array;
   private readonly throwObs: Float32Array;
@@ -601,6 +610,8 @@ export class Director implements JugglerSession {
     this.catchArms.length = 0;
     this.throwArms.length = 0;
     for (const hand of [0, 1] as Hand[]) {
+      const throwing = this.wasThrowing[hand];
+      this.wasThrowing[hand] = false;
       const held = world.heldBall(hand);
       // An empty hand always catches (the world never lets a hand re-catch the ball it released
       // before that ball has left its catch radius).
@@ -632,15 +643,22 @@ export class Director implements JugglerSession {
       }
       const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
       const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
+      const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
       world.buildThrowObservation(
         hand,
         held,
         // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
         stepsUntil(releaseS, now, world.dtS) * world.dtS,
         this.wantedVelocity(e, flightS),
-        this.throwObs.subarray(this.throwArms.length * world.throwObsSize),
+        obs,
       );
       this.throwArms.push(hand);
+      this.wasThrowing[hand] = true;
+      if (!throwing) {
+        const d = handoverDistance(handoverStateOfObservation(obs), HANDOVER_TASK);
+        addError(this.handover, d);
+        if (d === 0) this.handoversInside++;
+      }
     }
     // One query after the other: onnxruntime-web runs one wasm session at a time anyway, and a
     // sweep of hundreds of thousands of interleaved runs of two sessions once aborted in the wasm.
@@ -680,6 +698,11 @@ export class Director implements JugglerSession {
       throwVelocityError: { mean: mean(this.throwError), max: this.throwError.max },
       throwAimedError: { mean: mean(this.throwAimedError), max: this.throwAimedError.max },
       catchHeightError: { mean: mean(this.catchError), max: this.catchError.max },
+      handoverDistance: {
+        mean: mean(this.handover),
+        max: this.handover.max,
+        inside: this.handover.n === 0 ? 0 : this.handoversInside / this.handover.n,
+      },
     };
   }
 

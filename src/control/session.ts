@@ -42,6 +42,13 @@ export interface SessionStats {
   throwAimedError: { mean: number; max: number };
   /** |catch point height − palm height| at each catch, m, over all catches so far. */
   catchHeightError: { mean: number; max: number };
+  /**
+   * How far the arm lay outside the throw env's start distribution when a throw began (the first
+   * throw step of a hand after it was not throwing: src/env/handover.ts, against the default task
+   * distribution the throw trained on): mean and max of the distance, and the share of those
+   * starts that lay inside (distance 0). A throw starting far outside trained on nothing like it.
+   */
+  handoverDistance: { mean: number; max: number; inside: number };
 }
 
 /**

@@ -54,6 +54,8 @@ export interface JuggleReport {
   throwVelocityError: { mean: number; max: number };
   throwAimedError: { mean: number; max: number };
   catchHeightError: { mean: number; max: number };
+  /** SessionStats.handoverDistance: where the catches left the arm for the throws. */
+  handoverDistance: { mean: number; max: number; inside: number };
   wallSeconds: number;
   realtimeFactor: number;
   verdict: Verdict;
@@ -100,6 +102,7 @@ function emptyReport(req: ReportHead, verdict: Verdict, reasons: string[]): Jugg
     throwVelocityError: { mean: 0, max: 0 },
     throwAimedError: { mean: 0, max: 0 },
     catchHeightError: { mean: 0, max: 0 },
+    handoverDistance: { mean: 0, max: 0, inside: 0 },
     wallSeconds: 0,
     realtimeFactor: 0,
     verdict,
@@ -230,6 +233,7 @@ export async function judgeJuggle(req: JuggleRequest): Promise<JuggleReport> {
     throwVelocityError: stats.throwVelocityError,
     throwAimedError: stats.throwAimedError,
     catchHeightError: stats.catchHeightError,
+    handoverDistance: stats.handoverDistance,
     wallSeconds,
     realtimeFactor: wallSeconds > 0 ? stats.simSeconds / wallSeconds : 0,
     verdict: fault ? 'fault' : stats.drops === 0 ? 'sustained' : 'dropped',

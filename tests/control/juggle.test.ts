@@ -31,6 +31,17 @@ describe('reference controller in the full scene', () => {
     expect(r.throwVelocityError.mean).toBeLessThan(0.1);
   });
 
+  it('measures where each throw begins against the throw env’s starts (handover)', async () => {
+    const r = await judge(['9313'], 8);
+    const h = r.handoverDistance;
+    // The env's starts were drawn around where the reference's catches end: part of them start
+    // inside, not all (a 9 caught hard, a 1 passed on, turn or spin the hand beyond the box).
+    expect(h.inside).toBeGreaterThan(0.1);
+    expect(h.inside).toBeLessThan(1);
+    expect(h.mean).toBeGreaterThan(0);
+    expect(h.max).toBeGreaterThanOrEqual(h.mean);
+  });
+
   it('throws on beats half-way between control steps (0.55 s hand period)', async () => {
     // The throw was once told a step more than the director waited: the first 5 left at 2.6
     // instead of 4.9 m/s and fell.

@@ -30,6 +30,7 @@ const CONTRACT_KEYS = [
   'throwVelocityError',
   'throwAimedError',
   'catchHeightError',
+  'handoverDistance',
   'wallSeconds',
   'realtimeFactor',
   'verdict',
