@@ -75,7 +75,11 @@ def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> 
 
 # Per task: (curve.csv column, title, target line, log scale) of each panel row.
 RL_METRICS = {
-    "catch": [("success", "validation success", 0.99, False)],
+    "catch": [
+        ("success", "validation success", 0.99, False),
+        # catch-v3 runs only: how far the catches end outside the throw env's starts.
+        ("handover_distance", "validation mean handover distance (src/env/handover.ts)", None, False),
+    ],
     "throw": [
         ("aimed_velocity_error", "validation mean aimed release-velocity error", 0.03, True),
         ("relative_velocity_error", "validation mean relative release-velocity error", 0.03, True),
