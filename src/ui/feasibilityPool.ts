@@ -52,8 +52,13 @@ function defaultWorker(): Worker {
   return new Worker(new URL('./feasibilityWorker.ts', import.meta.url), { type: 'module' });
 }
 
+/**
+ * Workers for the difficulty check: one core is left to the page (its animation, rendering and
+ * input), so a 2-core machine gets one worker. With a worker on every core, a 2-core machine
+ * rendering in software answered an Enter in the pattern field only after 20 s.
+ */
 export function defaultWorkerCount(): number {
-  return Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2));
+  return Math.max(1, Math.min(4, (navigator.hardwareConcurrency || 2) - 1));
 }
 
 export function startFeasibility(args: FeasibilityRunArgs): FeasibilityRun {
