@@ -5,6 +5,7 @@
 import { parseSiteswap } from '../siteswap';
 import type { Pattern } from '../siteswap/types';
 import { defaultJugglerDef, type JugglerDef } from '../sim';
+import { HUMAN_NOISE_SCALE } from './executionNoise';
 import type { Policy } from './policy';
 import {
   checkMarginSettings,
@@ -44,7 +45,7 @@ export function defaultFeasibilitySettings(): FeasibilitySettings {
       sustainS: 10,
       seeds: [1, 2, 3],
       bisectSteps: 3,
-      startScale: 1,
+      startScale: HUMAN_NOISE_SCALE,
       maxScale: 4,
       minScale: 0.125,
     },

@@ -6,6 +6,7 @@ import type { Pattern } from '../siteswap/types';
 import type { JugglerDef } from '../sim';
 import { REACH_TIMES_LEFT_S } from '../env/bodyReach';
 import { BODY_REACH_MPS } from './directorTargets';
+import { HUMAN_NOISE_SCALE } from './executionNoise';
 import type { SessionOptions } from './session';
 import type { DropCause } from './verdictDiagnosis';
 import { speedChecks } from './verdictRun';
@@ -122,7 +123,7 @@ export async function judgeTempoCell(
     return { ...head, status: 'drops', reason: plain.reason, message: plain.message };
   }
   if (s.humanSeed === null) return { ...head, status: 'sustains', reason: null, message: '' };
-  const noisy = await run(options, 1, s.humanSeed);
+  const noisy = await run(options, HUMAN_NOISE_SCALE, s.humanSeed);
   return noisy.sustained
     ? { ...head, status: 'sustains-human', reason: null, message: '' }
     : {
