@@ -8,15 +8,13 @@ import { mulberry32 } from '../sim/random';
 import {
   cappedNormal,
   HUMAN_EXECUTION_NOISE,
+  MAX_NOISE_SCALE,
   NOISE_CAP_SD,
   noisyReleaseVelocity,
   type ExecutionNoiseParams,
 } from '../sim/releaseNoise';
 
-export { HUMAN_EXECUTION_NOISE, NOISE_CAP_SD, type ExecutionNoiseParams };
-
-/** The largest noise scale accepted (10 × the human default already drops nearly every throw). */
-export const MAX_NOISE_SCALE = 10;
+export { HUMAN_EXECUTION_NOISE, MAX_NOISE_SCALE, NOISE_CAP_SD, type ExecutionNoiseParams };
 
 /** The scale of the documented human default: HUMAN_EXECUTION_NOISE as it stands. */
 export const HUMAN_NOISE_SCALE = 1;

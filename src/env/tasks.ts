@@ -6,7 +6,7 @@ import type { ArmId, ArmPoint, JugglerDef } from '../sim/def';
 import { armLengths, jointSpeedsForPalmVelocity, solvePalmIk } from '../sim/kinematics';
 import { NEUTRAL_HAND_ANGLE_RAD } from '../sim/pose';
 import { uniform, type Rng } from '../sim/random';
-import { cappedNormal, noisyReleaseVelocity } from '../sim/releaseNoise';
+import { cappedNormal, MAX_NOISE_SCALE, noisyReleaseVelocity } from '../sim/releaseNoise';
 
 export interface TaskDistribution {
   /** Throw values to draw from (beats); a 1 is a quick hand-to-hand pass, a 2 a low same-hand toss. */
@@ -189,8 +189,10 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   probability('throwStartSpreadProbability', t.throwStartSpreadProbability);
   if (!(t.maxThrowSpeedMps >= 0))
     out.push(`task.maxThrowSpeedMps must be >= 0 (0: no cap), got ${t.maxThrowSpeedMps}`);
-  if (!(t.releaseNoiseScale >= 0 && t.releaseNoiseScale <= 10))
-    out.push(`task.releaseNoiseScale must be from 0 to 10, got ${t.releaseNoiseScale}`);
+  if (!(t.releaseNoiseScale >= 0 && t.releaseNoiseScale <= MAX_NOISE_SCALE))
+    out.push(
+      `task.releaseNoiseScale must be from 0 to ${MAX_NOISE_SCALE}, got ${t.releaseNoiseScale}`,
+    );
   return out;
 }
 

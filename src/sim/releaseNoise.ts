@@ -25,6 +25,9 @@ export const HUMAN_EXECUTION_NOISE: Readonly<ExecutionNoiseParams> = Object.free
   timingSdS: 0.009,
 });
 
+/** The largest noise scale accepted (10 × the human default already drops nearly every throw). */
+export const MAX_NOISE_SCALE = 10;
+
 /** Draws are capped at this many SDs, so no draw at scale 10 reverses a throw. */
 export const NOISE_CAP_SD = 4;
 
