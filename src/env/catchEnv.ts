@@ -39,7 +39,8 @@
  *   that left the arm's reach does; new weight `height` (−w·|p̄_y − p_y| on a catch, default 0).
  *   Unknown config keys and non-numeric weights are refused.
  * catch-v3: new weight `handover` (−w·d/(1 + d) on a catch, d the arm's distance from the throw
- *   env's start distribution: src/env/handover.ts; default 0) and info `handoverDistance`.
+ *   env's start distribution: src/env/handover.ts; default 0) and info `handoverDistance`,
+ *   `handoverCost` (d / (1 + d)).
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -213,8 +214,10 @@ export class CatchEnv implements Env {
     if (info.caught === true) {
       // The throw policy starts from this very state (its observation has the same head).
       const d = handoverDistance(handoverStateOfObservation(obs), this.task);
-      reward -= this.weights.handover * handoverCost(d);
+      const cost = handoverCost(d);
+      reward -= this.weights.handover * cost;
       info.handoverDistance = d;
+      info.handoverCost = cost;
     }
     return { obs, reward, terminated, truncated, info };
   }

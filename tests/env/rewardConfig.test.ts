@@ -64,6 +64,7 @@ describe('reward config', () => {
       expect(d).toBeGreaterThanOrEqual(0);
       if (d > 0) positive++;
       expect(handed.total).toBeCloseTo(plain.total - (0.5 * d) / (1 + d), 5);
+      expect(Number(plain.info.handoverCost)).toBeCloseTo(d / (1 + d), 12);
     }
     // The reference catch ends some strokes outside the box: the term is not always zero.
     expect(positive).toBeGreaterThan(0);

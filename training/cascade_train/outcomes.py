@@ -38,7 +38,8 @@ def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
         h = [float(i["catchHeightErrorM"]) for i in ends if "catchHeightErrorM" in i]
         # How far the catches end from the throw env's starts (catch-v3, src/env/handover.ts).
         d = np.array([float(i["handoverDistance"]) for i in ends if "handoverDistance" in i])
-        cost = float(np.mean(d / (1 + d))) if d.size else 1.0
+        c = [float(i["handoverCost"]) for i in ends if "handoverCost" in i]
+        cost = float(np.mean(c)) if c else 1.0
         return {
             "success": float(np.mean(caught)),
             "catch_height_error_m": float(np.mean(h)) if h else float("nan"),
