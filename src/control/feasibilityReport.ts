@@ -4,9 +4,8 @@
 // and the page spreads them over Web Workers; `assembleFeasibility` puts the answers together.
 import { parseSiteswap } from '../siteswap';
 import type { Pattern } from '../siteswap/types';
-import { defaultJugglerDef, type JugglerDef } from '../sim';
+import { defaultJugglerDef } from '../sim';
 import { HUMAN_NOISE_SCALE } from './executionNoise';
-import type { Policy } from './policy';
 import {
   checkMarginSettings,
   findMargin,
@@ -27,7 +26,13 @@ import {
   type TempoMapSettings,
 } from './tempoMap';
 import { describePattern } from './verdict';
-import { judgeJuggle, notationVerdict, sustainedAsAsked, type JuggleReport } from './verdictRun';
+import {
+  judgeJuggle,
+  notationVerdict,
+  sustainedAsAsked,
+  type JuggleReport,
+  type JuggleRequest,
+} from './verdictRun';
 
 export interface FeasibilitySettings {
   margin: MarginSettings;
@@ -58,15 +63,13 @@ export function defaultFeasibilitySettings(): FeasibilitySettings {
   };
 }
 
-export interface FeasibilityRequest {
+/** What to assess: one pattern, juggled as a JuggleRequest would (`options`: the tempo and wind
+ * of the margin and the wind of the map; its noise fields are ignored). */
+export interface FeasibilityRequest extends Pick<
+  JuggleRequest,
+  'options' | 'policies' | 'controller' | 'def' | 'nowMs'
+> {
   pattern: string;
-  /** The tempo and wind of the margin (and the wind of the map); noise fields are ignored. */
-  options: SessionOptions;
-  policies: { catch: Policy; throw: Policy };
-  controller: string;
-  def?: JugglerDef;
-  /** Wall clock in ms (performance.now). */
-  nowMs: () => number;
 }
 
 export type FeasibilityJob = { kind: 'margin' } | { kind: 'cell'; index: number };
