@@ -72,8 +72,10 @@ describe('pattern library panel', () => {
     await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
     expect(await page.locator('#pattern').inputValue()).toBe('<3p|3p>');
     await expect.poll(() => page.locator('#pattern-issues').textContent()).toContain('passing');
+    // Two balls start in the hands; the third is fed in a moment later (directorStartup.ts), so
+    // the count is polled: after five frames a clean-clone CI run once saw only the two.
     await waitFrames(page, 5);
-    expect((await debugSnapshot(page))!.ballCount).toBe(3);
+    await expect.poll(async () => (await debugSnapshot(page))!.ballCount).toBe(3);
     await expect.poll(() => pattern(page)).toBe('3');
     await page.close();
   });
