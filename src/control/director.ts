@@ -20,7 +20,7 @@ import type { DirectorTransition } from './directorTransition';
 import type { DirectorWorld } from './directorWorld';
 import type { ExecutionNoise } from './executionNoise';
 import { handoverDistance, handoverStateOfObservation } from '../env/handover';
-import { defaultTaskDistribution } from '../env/tasks';
+import { defaultTaskDistribution, longestThrowTimeLeftS } from '../env/tasks';
 import { unsupportedReason } from './verdict';
 import { diagnoseDrop, handName, type DropDiagnosis, type ThrowRecord } from './verdictDiagnosis';
 
@@ -132,8 +132,11 @@ interface NextEntryCache {
   entry: PlannedThrow | null;
 }
 
-/** The throw starts the handover distance is measured against: the throw env's default ones. */
-const HANDOVER_TASK = defaultTaskDistribution();
+/**
+ * The throw env's default tasks: the starts the handover distance is measured against, and the
+ * longest time before a release the throw is handed (the hand holds the ball until then).
+ */
+const THROW_TASK = defaultTaskDistribution();
 
 function emptyError() {
   return { sum: 0, n: 0, max: 0 };
@@ -203,6 +206,8 @@ export class Director implements JugglerSession {
   private readonly reachMps: number;
   private readonly handPeriodS: number;
   private readonly noise: ExecutionNoise | null;
+  /** The longest time before a release the throw policy is handed, s (THROW_TASK). */
+  private readonly throwWindowS: number;
   /** A throw whose beat has been executed but whose (noisy, late) release is still ahead. */
   private readonly deferred: [PlannedThrow | null, PlannedThrow | null] = [null, null];
 
@@ -219,6 +224,7 @@ export class Director implements JugglerSession {
     this.reachMps = config.reachMps ?? BODY_REACH_MPS;
     this.handPeriodS = config.handPeriodS;
     this.noise = config.noise ?? null;
+    this.throwWindowS = longestThrowTimeLeftS(THROW_TASK, this.world.dtS);
     const why = unsupportedReason(config.pattern);
     if (why) throw new RangeError(why);
     this.catchObs = new Float32Array(2 * this.world.catchObsSize);
@@ -642,20 +648,20 @@ export class Director implements JugglerSession {
         continue;
       }
       const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
+      // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
+      const leftS = stepsUntil(releaseS, now, world.dtS) * world.dtS;
+      if (leftS > this.throwWindowS + 1e-9) {
+        // A long dwell (a slow tempo): the hand waits with the ball until the throw's window.
+        world.holdReady(hand);
+        continue;
+      }
       const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
       const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
-      world.buildThrowObservation(
-        hand,
-        held,
-        // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
-        stepsUntil(releaseS, now, world.dtS) * world.dtS,
-        this.wantedVelocity(e, flightS),
-        obs,
-      );
+      world.buildThrowObservation(hand, held, leftS, this.wantedVelocity(e, flightS), obs);
       this.throwArms.push(hand);
       this.wasThrowing[hand] = true;
       if (!throwing) {
-        const d = handoverDistance(handoverStateOfObservation(obs), HANDOVER_TASK);
+        const d = handoverDistance(handoverStateOfObservation(obs), THROW_TASK);
         addError(this.handover, d);
         if (d === 0) this.handoversInside++;
       }

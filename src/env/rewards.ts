@@ -55,6 +55,14 @@ export interface ThrowRewardWeights {
    * released on p̄. `a · ‖v̄‖ · T` is the landing miss at the catch time. Thesis: 0 (off).
    */
   logAimedVelocity: number;
+  /**
+   * Weight of −ln(1 + m / LANDING_MISS_SCALE_M) at release, m = ‖v_aim − v‖ · T (m) the distance
+   * by which the ball misses the catch point at the catch time (v_aim as for logAimedVelocity).
+   * The same relative error misses by far more on a high throw (‖v̄‖ · T is 2 m for a 3, 30 m for
+   * a 7 at a 0.9 s hand period), so this asks the high throws for the precision the catch needs.
+   * Thesis: 0 (off).
+   */
+  logLandingMiss: number;
 }
 
 /** e at which the log-velocity term has fallen to −ln 2 (2 % relative error). */
@@ -62,6 +70,9 @@ export const RELATIVE_ERROR_SCALE = 0.02;
 
 /** Release position error (m) at which the log-position term has fallen to −ln 2. */
 export const POSITION_ERROR_SCALE_M = 0.02;
+
+/** Landing miss (m) at which the log-landing-miss term has fallen to −ln 2. */
+export const LANDING_MISS_SCALE_M = 0.05;
 
 export function defaultCatchRewardWeights(): CatchRewardWeights {
   return { effort: 0.12, catch: 1.0, intercept: 0, height: 0, handover: 0 };
@@ -75,6 +86,7 @@ export function defaultThrowRewardWeights(): ThrowRewardWeights {
     logVelocity: 0,
     logPosition: 0,
     logAimedVelocity: 0,
+    logLandingMiss: 0,
   };
 }
 
@@ -93,6 +105,11 @@ export function logVelocityTerm(relativeError: number): number {
 /** −ln(1 + d / POSITION_ERROR_SCALE_M) for a release position error d in metres (before weighting). */
 export function logPositionTerm(errorM: number): number {
   return -Math.log1p(errorM / POSITION_ERROR_SCALE_M);
+}
+
+/** −ln(1 + m / LANDING_MISS_SCALE_M) for a landing miss m in metres (before weighting). */
+export function logLandingMissTerm(missM: number): number {
+  return -Math.log1p(missM / LANDING_MISS_SCALE_M);
 }
 
 /**

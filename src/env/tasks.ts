@@ -375,6 +375,22 @@ export interface ThrowTask {
   arm: ArmStart;
 }
 
+/**
+ * The most time before the release a throw episode of `t` starts with, s: the throw policy has
+ * never seen more. The director holds a ball until its release is this close (a slow tempo's long
+ * dwell), so that what it asks of the throw stays inside what the throw trained on.
+ */
+export function longestThrowTimeLeftS(t: TaskDistribution, controlDtS: number): number {
+  let ratio = 0;
+  if (t.values.includes(1)) ratio = t.dwellRatioValue1[1];
+  if (t.values.some((v) => v !== 1)) ratio = Math.max(ratio, t.dwellRatio[1]);
+  let left = t.handPeriodS[1] * ratio * t.dwellLeftFraction[1];
+  if (t.shortDwellFraction > 0 && t.values.some((v) => v >= 3))
+    left = Math.max(left, t.shortDwellS[1]);
+  // As sampleThrowTask rounds it: whole control steps, at least two.
+  return Math.max(2 * controlDtS, Math.round(left / controlDtS) * controlDtS);
+}
+
 export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution): ThrowTask {
   const rhythm = sampleRhythm(rng, t, def.gravityMps2);
   const toArm: ArmId = rhythm.value % 2 === 1 ? 1 : 0;

@@ -20,7 +20,8 @@
  * ## Reward (thesis eq. 3.5-3.8, Table 1 weights; src/env/rewards.ts)
  * every step: −w3·Σ_j|ω_t − ω_{t−1}|; at release: −w4·‖p̄ − p‖² − w5·‖v̄ − v‖², p̄ the def's
  * release point, p and v the ball's position and velocity at release (arm frame). Optional
- * bounded terms (0 by default): logVelocity, logPosition, logAimedVelocity (src/env/rewards.ts).
+ * bounded terms (0 by default): logVelocity, logPosition, logAimedVelocity, logLandingMiss
+ * (src/env/rewards.ts).
  *
  * ## Termination vs truncation
  * terminated: the ball is released (time left reaches 0), or the physics faulted (then the
@@ -42,6 +43,8 @@
  *   `throwWindProbability` (0 by default: the same episodes): that share of wanted velocities
  *   aims into a wind within ±maxWindMps2, as the director's throws do (the env's ball feels no
  *   wind; only the release is judged).
+ *   Later still, same episodes and default reward: info `landingMissM`, the aimed miss at the
+ *   catch time in metres (‖v_aim − v‖ · T), and its weight `logLandingMiss` (0 by default).
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';
@@ -54,6 +57,7 @@ import { envConfigProblems } from './configCheck';
 import {
   defaultThrowRewardWeights,
   effortCost,
+  logLandingMissTerm,
   logPositionTerm,
   logVelocityTerm,
   type ThrowRewardWeights,
@@ -199,8 +203,9 @@ export class ThrowEnv implements Env {
       const relativeError = Math.sqrt(velErr2) / Math.max(1e-9, speedWanted);
       // Aimed from the actual release point: v_aim = v̄ + (p̄ − p)/T lands on the catch point.
       const airS = Math.max(def.controlDtS, this.current!.rhythm.airTimeS);
-      const aimedError =
-        Math.hypot(dvx - dpx / airS, dvy - dpy / airS) / Math.max(1e-9, speedWanted);
+      const aimedMissMps = Math.hypot(dvx - dpx / airS, dvy - dpy / airS);
+      const aimedError = aimedMissMps / Math.max(1e-9, speedWanted);
+      const landingMissM = aimedMissMps * airS;
       reward += -this.weights.position * posErr2 - this.weights.velocity * velErr2;
       if (this.weights.logVelocity !== 0)
         reward += this.weights.logVelocity * logVelocityTerm(relativeError);
@@ -208,10 +213,13 @@ export class ThrowEnv implements Env {
         reward += this.weights.logPosition * logPositionTerm(Math.sqrt(posErr2));
       if (this.weights.logAimedVelocity !== 0)
         reward += this.weights.logAimedVelocity * logVelocityTerm(aimedError);
+      if (this.weights.logLandingMiss !== 0)
+        reward += this.weights.logLandingMiss * logLandingMissTerm(landingMissM);
       info.positionErrorM = Math.sqrt(posErr2);
       info.velocityErrorMps = Math.sqrt(velErr2);
       info.relativeVelocityError = relativeError;
       info.aimedVelocityError = aimedError;
+      info.landingMissM = landingMissM;
       info.releaseVx = vx;
       info.releaseVy = vy;
     }

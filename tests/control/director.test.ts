@@ -5,6 +5,7 @@ import { Director } from '../../src/control/director';
 import { createDirectorNotation } from '../../src/control/directorNotation';
 import { parseSiteswap } from '../../src/siteswap';
 import { KinematicWorld, zeroPolicy } from './kinematicWorld';
+import { defaultTaskDistribution, longestThrowTimeLeftS } from '../../src/env/tasks';
 
 const SETTINGS = { handPeriodS: 0.5, dwellRatio: 0.7 };
 
@@ -177,5 +178,38 @@ describe('director over perfect hands', () => {
     const bad = d.setPattern('432');
     expect(bad.ok).toBe(false);
     expect(!bad.ok && bad.message).toMatch(/"432" is not valid siteswap/);
+  });
+});
+
+describe('the throw window', () => {
+  it("holds a ball through a slow tempo's long dwell: the throw is never handed more time than it trained on", async () => {
+    const settings = { handPeriodS: 1.0, dwellRatio: 0.9 };
+    const world = new KinematicWorld();
+    const left: number[] = [];
+    const throwPolicy = zeroPolicy('throw', world.throwObsSize);
+    const recording = {
+      ...throwPolicy,
+      act: async (obs: Float32Array, batch: number) => {
+        for (let i = 0; i < batch; i++) left.push(obs[i * world.throwObsSize]);
+        return throwPolicy.act(obs, batch);
+      },
+    };
+    const r = parseSiteswap('744');
+    if (!r.ok) throw new Error('bad test pattern');
+    const d = new Director({
+      world,
+      pattern: r.value,
+      policies: { catch: zeroPolicy('catch', world.catchObsSize), throw: recording },
+      notation: createDirectorNotation(settings),
+      handPeriodS: settings.handPeriodS,
+      windMps2: 0,
+    });
+    await run(d, 20);
+    expect(d.stats().drops).toBe(0);
+    const window = longestThrowTimeLeftS(defaultTaskDistribution(), world.dtS);
+    // The dwell is 0.9 s here; the throw env's episodes start with at most ~0.5 s left.
+    expect(window).toBeLessThan(0.6);
+    expect(Math.max(...left)).toBeLessThanOrEqual(window + 1e-6);
+    expect(Math.max(...left)).toBeGreaterThan(window - 0.011);
   });
 });

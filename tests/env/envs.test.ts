@@ -194,6 +194,7 @@ describe('ThrowEnv', () => {
         const aimed = Number(r.info.aimedVelocityError);
         const speed = Math.hypot(task.wantedVx, task.wantedVy);
         expect(aimed * speed * T).toBeCloseTo(missM, 6);
+        expect(Number(r.info.landingMissM)).toBeCloseTo(missM, 6);
         expect(r.reward).toBeCloseTo(-2 * Math.log1p(aimed / 0.02), 6);
         misses.push(missM);
         break;
@@ -201,6 +202,34 @@ describe('ThrowEnv', () => {
     }
     // The biased episodes really miss (the check above is not 0 ≈ 0).
     expect(Math.max(...misses)).toBeGreaterThan(0.03);
+  });
+
+  it('logLandingMiss pays −w·ln(1 + m/0.05 m) on the landing miss m, the only term when alone', () => {
+    const env = new ThrowEnv({
+      seed: 22,
+      rewards: { effort: 0, position: 0, velocity: 0, logLandingMiss: 3 },
+    });
+    const reference = new ReferencePolicy('throw');
+    const rewards: number[] = [];
+    for (let e = 0; e < 10; e++) {
+      let obs = env.reset().obs;
+      for (;;) {
+        const a = Array.from(reference.actSync(obs, 1)).map(
+          (x, k) => x + (k === 1 ? 0.04 * ((e % 5) - 2) : 0),
+        );
+        const r = env.step(Float32Array.from(a));
+        obs = r.obs;
+        if (!r.terminated) {
+          expect(r.reward).toBeCloseTo(0, 12);
+          continue;
+        }
+        const m = Number(r.info.landingMissM);
+        expect(r.reward).toBeCloseTo(-3 * Math.log1p(m / 0.05), 9);
+        rewards.push(r.reward);
+        break;
+      }
+    }
+    expect(Math.min(...rewards)).toBeLessThan(-1);
   });
 });
 

@@ -4,6 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   armPointInWorld,
+  longestThrowTimeLeftS,
   resolveTaskDistribution,
   sampleCatchTask,
   sampleRhythm,
@@ -210,5 +211,44 @@ describe('release noise on the catch env’s incoming balls', () => {
     expect(validateTaskDistribution(t)).toContain(
       'task.releaseNoiseScale must be from 0 to 10, got -1',
     );
+  });
+});
+
+describe('the longest time a throw episode starts with', () => {
+  // Each case: the ranges, and the same near their upper corner, where the bound must be reached.
+  const cases = [
+    [
+      'the default tasks',
+      {},
+      { handPeriodS: [0.6, 0.6], dwellRatio: [0.8, 0.8], dwellLeftFraction: [1.05, 1.05] },
+    ],
+    [
+      'a slow, long-dwell range',
+      { handPeriodS: [0.3, 1.0], dwellRatio: [0.3, 0.9] },
+      { handPeriodS: [1, 1], dwellRatio: [0.9, 0.9], dwellLeftFraction: [1.05, 1.05] },
+    ],
+    [
+      'only 1s',
+      { values: [1] },
+      {
+        values: [1],
+        handPeriodS: [0.6, 0.6],
+        dwellRatioValue1: [0.25, 0.25],
+        dwellLeftFraction: [1.05, 1.05],
+      },
+    ],
+    [
+      'short dwells only',
+      { shortDwellFraction: 1, dwellRatio: [0.1, 0.1], values: [5] },
+      { shortDwellFraction: 1, dwellRatio: [0.1, 0.1], values: [5], shortDwellS: [0.2, 0.2] },
+    ],
+  ] as const;
+  type Partial = Parameters<typeof resolveTaskDistribution>[0];
+  it.each(cases)('bounds every throw task of %s, and is reached', (_name, wide, corner) => {
+    const longest = longestThrowTimeLeftS(resolveTaskDistribution(wide as Partial), def.controlDtS);
+    const left = draw(wide as Partial, 3000).map((th) => th.timeLeftS);
+    expect(Math.max(...left)).toBeLessThanOrEqual(longest + 1e-9);
+    const atCorner = draw(corner as Partial, 200).map((th) => th.timeLeftS);
+    expect(Math.max(...atCorner)).toBeCloseTo(longest, 9);
   });
 });

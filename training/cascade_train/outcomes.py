@@ -26,10 +26,13 @@ def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:
         e = np.array([float(i.get("relativeVelocityError", np.inf)) for i in ends])
         a = np.array([float(i.get("aimedVelocityError", np.inf)) for i in ends])
         p = np.array([float(i.get("positionErrorM", np.inf)) for i in ends])
+        # By how much the ball misses the catch point at the catch time, m (throw env info).
+        m = np.array([float(i["landingMissM"]) for i in ends if "landingMissM" in i])
         return {
             "relative_velocity_error": float(np.mean(e)),
             "aimed_velocity_error": float(np.mean(a)),
             "position_error_m": float(np.mean(p)),
+            "landing_miss_m": float(np.mean(m)) if m.size else float("nan"),
             # The juggler needs the ball on the catch point: aimed from where it was released.
             "score": -float(np.mean(a)),
         }

@@ -127,6 +127,8 @@ function summariseThrow(outcomes: EpisodeOutcome[]): Record<string, unknown> {
     relativeVelocityError: errorByValue(outcomes, 'relativeVelocityError'),
     // Against the velocity that lands on the catch point from the actual release point.
     aimedVelocityError: errorByValue(outcomes, 'aimedVelocityError'),
+    // By how much the ball misses the catch point at the catch time, m (‖v_aim − v‖ · T).
+    landingMissM: errorByValue(outcomes, 'landingMissM'),
     positionErrorM: meanMax(outcomes.map((o) => Number(o.end.positionErrorM ?? NaN))),
     faults: outcomes.filter((o) => typeof o.end.fault === 'string').length,
   };
