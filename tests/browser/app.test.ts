@@ -224,12 +224,14 @@ describe('the app', () => {
     const page = await open('?pattern=3');
     await waitFrames(page, 20);
     await page.getByRole('button', { name: 'Add a ball' }).click();
-    await expect.poll(() => page.locator('#f-balls').textContent()).toBe('4');
+    // The count changes when the session begins the new pattern, some simulated beats after the
+    // click: on a loaded machine the frames (and so the beats) come slowly (5.8 s in one CI run).
+    await expect.poll(() => page.locator('#f-balls').textContent(), { timeout: 10_000 }).toBe('4');
     await expect
       .poll(() => page.locator('#f-change').textContent(), { timeout: 20_000 })
       .toContain('4');
     await page.getByRole('button', { name: 'Remove a ball' }).click();
-    await expect.poll(() => page.locator('#f-balls').textContent()).toBe('3');
+    await expect.poll(() => page.locator('#f-balls').textContent(), { timeout: 10_000 }).toBe('3');
     await page.close();
   });
 
