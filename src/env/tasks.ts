@@ -387,8 +387,12 @@ export function longestThrowTimeLeftS(t: TaskDistribution, controlDtS: number): 
   let left = t.handPeriodS[1] * ratio * t.dwellLeftFraction[1];
   if (t.shortDwellFraction > 0 && t.values.some((v) => v >= 3))
     left = Math.max(left, t.shortDwellS[1]);
-  // As sampleThrowTask rounds it: whole control steps, at least two.
-  return Math.max(2 * controlDtS, Math.round(left / controlDtS) * controlDtS);
+  return wholeStepsLeftS(left, controlDtS);
+}
+
+/** A throw's time before its release in whole control steps, at least two, s. */
+function wholeStepsLeftS(leftS: number, controlDtS: number): number {
+  return Math.max(2 * controlDtS, Math.round(leftS / controlDtS) * controlDtS);
 }
 
 export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution): ThrowTask {
@@ -414,10 +418,7 @@ export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
   const f = uniform(rng, t.dwellLeftFraction[0], t.dwellLeftFraction[1]);
   const afterOne = rhythm.value >= 3 && rng() < t.shortDwellFraction;
   const left = afterOne ? uniform(rng, t.shortDwellS[0], t.shortDwellS[1]) : dwell * f;
-  const timeLeftS = Math.max(
-    2 * def.controlDtS,
-    Math.round(left / def.controlDtS) * def.controlDtS,
-  );
+  const timeLeftS = wholeStepsLeftS(left, def.controlDtS);
   // Post-catch arm: palm on the catching line near the catch point, pushed down by the ball it
   // just caught (or still at rest after a soft catch, or already lifting it).
   // Drawn only when it is a real mixture, so that the default distribution's episodes stay.
