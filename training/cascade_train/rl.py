@@ -139,6 +139,9 @@ RECIPES: dict[str, RLSettings] = {
     # measured worse on the default tasks and in the juggle (docs/RESULTS.md, "Reinforcement
     # learning"): wind-aimed wanted velocities; the app's tempo range with the wide post-catch
     # starts (task fields throwStart*) and wind at once; the wide starts in half of the episodes.
+    # Also measured worse within the budget: 128/128 and 400/300 networks, `features="release"`,
+    # the high values drawn more often; throws trained on the high values alone are no more
+    # precise at them.
     "throw": RLSettings(
         task="throw",
         steps=1_000_000,
