@@ -2,6 +2,8 @@
 // a given time from the post-catch pose, found by optimising the joint targets of the stroke
 // directly (cross-entropy method over a piecewise-constant action sequence in the throw env), so
 // that no policy or controller decides it. The verdict's "beyond reach" comes from this table.
+// The same search, minimising the aimed error instead, measures how precise a fast throw can be
+// (measurePrecision): so that a learned throw's imprecision is not mistaken for the body's.
 import { defaultJugglerDef, type JugglerDef } from '../sim/def';
 import { mulberry32, normal } from '../sim/random';
 import { ThrowEnv } from './throwEnv';
@@ -67,21 +69,86 @@ export const REACH_WITNESS = {
   ],
 } as const;
 
-function reachEnv(c: ReachCase, def: JugglerDef): ThrowEnv {
+/** A throw env whose every episode is one throw: `value` at this tempo, `leftFraction` of the dwell
+ * left, from rest at the catch point (no spread of the start). */
+function strokeEnv(
+  value: number,
+  handPeriodS: number,
+  dwellRatio: number,
+  leftFraction: number,
+  def: JugglerDef,
+): ThrowEnv {
   return new ThrowEnv({
     def,
     task: {
-      values: [c.value],
-      handPeriodS: [0.5, 0.5],
-      // The time left is the dwell: dwell ratio = time left / hand period.
-      dwellRatio: [c.timeLeftS / 0.5, c.timeLeftS / 0.5],
-      dwellRatioValue1: [c.timeLeftS / 0.5, c.timeLeftS / 0.5],
-      dwellLeftFraction: [1, 1],
+      values: [value],
+      handPeriodS: [handPeriodS, handPeriodS],
+      dwellRatio: [dwellRatio, dwellRatio],
+      dwellRatioValue1: [dwellRatio, dwellRatio],
+      dwellLeftFraction: [leftFraction, leftFraction],
       shortDwellFraction: 0,
       catchEndSpreadM: 0,
     },
     rewards: { effort: 0 },
   });
+}
+
+function reachEnv(c: ReachCase, def: JugglerDef): ThrowEnv {
+  // The time left is the dwell: dwell ratio = time left / hand period.
+  return strokeEnv(c.value, 0.5, c.timeLeftS / 0.5, 1, def);
+}
+
+/** The release step's info of one stroke (piecewise-constant joint targets, `segments` × 3). */
+function runStroke(
+  env: ThrowEnv,
+  timeLeftS: number,
+  stroke: ArrayLike<number>,
+  segments: number,
+): Record<string, number | boolean | string> | null {
+  const steps = Math.max(1, Math.round(timeLeftS / env.def.controlDtS));
+  const action = new Float32Array(3);
+  env.reset({ seed: 7 });
+  for (let k = 0; ; k++) {
+    const seg = Math.min(segments - 1, Math.floor((k * segments) / steps));
+    for (let j = 0; j < 3; j++) action[j] = Math.max(-1, Math.min(1, stroke[seg * 3 + j]));
+    const r = env.step(action);
+    if (r.terminated) return r.info.released ? r.info : null;
+  }
+}
+
+/**
+ * Cross-entropy search over `dims` numbers from a zero mean: each iteration draws a population,
+ * keeps the elites by `score` and refits mean and spread to them (the spread at least
+ * `minSigma`). `score` sees every sample, so the caller keeps its own best. Returns the samples run.
+ */
+function crossEntropySearch(
+  dims: number,
+  search: ReachSearch,
+  minSigma: number,
+  score: (p: Float64Array) => number,
+): number {
+  const rng = mulberry32(search.seed);
+  const mean = new Float64Array(dims);
+  const sigma = new Float64Array(dims).fill(0.6);
+  const pop = Array.from({ length: search.population }, () => new Float64Array(dims));
+  for (let it = 0; it < search.iterations; it++) {
+    const scored = pop.map((p) => {
+      for (let d = 0; d < dims; d++) p[d] = mean[d] + sigma[d] * normal(rng);
+      return { p: Float64Array.from(p), score: score(p) };
+    });
+    scored.sort((a, b) => b.score - a.score);
+    const elite = scored.slice(0, search.elites);
+    for (let d = 0; d < dims; d++) {
+      let m = 0;
+      for (const e of elite) m += e.p[d];
+      m /= elite.length;
+      let v = 0;
+      for (const e of elite) v += (e.p[d] - m) ** 2;
+      mean[d] = m;
+      sigma[d] = Math.max(minSigma, Math.sqrt(v / elite.length));
+    }
+  }
+  return search.iterations * search.population;
 }
 
 export interface StrokeOutcome {
@@ -102,33 +169,22 @@ export function replayStroke(
   stroke: ArrayLike<number>,
   segments: number,
 ): StrokeOutcome {
-  const none = { speed: 0, sideways: 1, offsetM: Infinity, score: -Infinity };
-  const def = env.def;
-  const steps = Math.max(1, Math.round(c.timeLeftS / def.controlDtS));
-  const action = new Float32Array(3);
-  env.reset({ seed: 7 });
+  const info = runStroke(env, c.timeLeftS, stroke, segments);
+  if (!info) return { speed: 0, sideways: 1, offsetM: Infinity, score: -Infinity };
   const task = env.episode!;
   const wx = task.wantedVx;
   const wy = task.wantedVy;
   const n = Math.hypot(wx, wy);
-  for (let k = 0; k < steps; k++) {
-    const seg = Math.min(segments - 1, Math.floor((k * segments) / steps));
-    for (let j = 0; j < 3; j++) action[j] = Math.max(-1, Math.min(1, stroke[seg * 3 + j]));
-    const r = env.step(action);
-    if (!r.terminated) continue;
-    if (!r.info.released) return none;
-    const vx = Number(r.info.releaseVx);
-    const vy = Number(r.info.releaseVy);
-    const along = (vx * wx + vy * wy) / n;
-    const side = Math.abs(vx * wy - vy * wx) / n;
-    const offsetM = Number(r.info.positionErrorM);
-    const score = along - SIDEWAYS_WEIGHT * side;
-    // A release far from the throw point is no throw of this pattern: it does not count.
-    if (offsetM > MAX_RELEASE_OFFSET_M)
-      return { speed: 0, sideways: 1, offsetM, score: score - 100 * offsetM };
-    return { speed: along, sideways: side / Math.max(1e-9, along), offsetM, score };
-  }
-  return none;
+  const vx = Number(info.releaseVx);
+  const vy = Number(info.releaseVy);
+  const along = (vx * wx + vy * wy) / n;
+  const side = Math.abs(vx * wy - vy * wx) / n;
+  const offsetM = Number(info.positionErrorM);
+  const score = along - SIDEWAYS_WEIGHT * side;
+  // A release far from the throw point is no throw of this pattern: it does not count.
+  if (offsetM > MAX_RELEASE_OFFSET_M)
+    return { speed: 0, sideways: 1, offsetM, score: score - 100 * offsetM };
+  return { speed: along, sideways: side / Math.max(1e-9, along), offsetM, score };
 }
 
 /** Best release speed along the wanted direction of `c`, from rest at the catch point. */
@@ -138,34 +194,13 @@ export function measureReach(
   def: JugglerDef = defaultJugglerDef(),
 ): ReachResult {
   const env = reachEnv(c, def);
-  const dims = search.segments * 3;
-  const rng = mulberry32(search.seed);
-  const mean = new Float64Array(dims);
-  const sigma = new Float64Array(dims).fill(0.6);
   let best = { speed: 0, sideways: 1, stroke: [] as number[] };
-  let episodes = 0;
-  const pop = Array.from({ length: search.population }, () => new Float64Array(dims));
-  for (let it = 0; it < search.iterations; it++) {
-    const scored = pop.map((p) => {
-      for (let d = 0; d < dims; d++) p[d] = mean[d] + sigma[d] * normal(rng);
-      const r = replayStroke(env, c, p, search.segments);
-      episodes++;
-      if (r.sideways < MAX_SIDEWAYS && r.speed > best.speed)
-        best = { speed: r.speed, sideways: r.sideways, stroke: Array.from(p) };
-      return { p: Float64Array.from(p), score: r.score };
-    });
-    scored.sort((a, b) => b.score - a.score);
-    const elite = scored.slice(0, search.elites);
-    for (let d = 0; d < dims; d++) {
-      let m = 0;
-      for (const e of elite) m += e.p[d];
-      m /= elite.length;
-      let v = 0;
-      for (const e of elite) v += (e.p[d] - m) ** 2;
-      mean[d] = m;
-      sigma[d] = Math.max(0.02, Math.sqrt(v / elite.length));
-    }
-  }
+  const episodes = crossEntropySearch(search.segments * 3, search, 0.02, (p) => {
+    const r = replayStroke(env, c, p, search.segments);
+    if (r.sideways < MAX_SIDEWAYS && r.speed > best.speed)
+      best = { speed: r.speed, sideways: r.sideways, stroke: Array.from(p) };
+    return r.score;
+  });
   return {
     ...c,
     reachMps: best.speed,
@@ -173,6 +208,112 @@ export function measureReach(
     episodes,
     stroke: best.stroke,
   };
+}
+
+/** A throw whose best precision is measured: a value at a tempo, `timeLeftS` from rest at the catch point. */
+export interface PrecisionCase {
+  value: number;
+  handPeriodS: number;
+  dwellRatio: number;
+  timeLeftS: number;
+}
+
+export interface PrecisionResult extends PrecisionCase {
+  /** Wanted release speed of the case, m/s. */
+  wantedMps: number;
+  /** Smallest aimed relative error found (the throw env's `aimedVelocityError`). */
+  aimedError: number;
+  /** Its miss at the catch time, m (the throw env's `landingMissM`). */
+  landingMissM: number;
+  /** Its release point's distance from the throw point, m (at most PRECISION_MAX_OFFSET_M). */
+  offsetM: number;
+  episodes: number;
+  /** The stroke, `segments` × 3 joint targets (precisionOutcome replays it). */
+  stroke: number[];
+}
+
+/** Strokes counted by the precision search: released within this of the throw point, m (the RL
+ * throw's releases are 4-5 cm off). */
+export const PRECISION_MAX_OFFSET_M = 0.05;
+
+export const DEFAULT_PRECISION_SEARCH: ReachSearch = {
+  segments: 6,
+  population: 96,
+  elites: 10,
+  iterations: 200,
+  seed: 3,
+};
+
+/**
+ * The most precise stroke `measurePrecision` found (2026-12-16, docs/RESULTS.md "Tempo
+ * coverage"): an 11 at a 0.55 s hand period and dwell 0.7 (12.95 m/s wanted, the speed of a 7 at
+ * 0.9 s), 0.3 s from rest at the catch point, aimed error 0.004 %, 1.4 mm at the catch time,
+ * released 5.0 cm from the throw point. tests/env/bodyReach.test.ts replays it.
+ */
+export const PRECISION_WITNESS = {
+  case: { value: 11, handPeriodS: 0.55, dwellRatio: 0.7, timeLeftS: 0.3 },
+  segments: 6,
+  stroke: [
+    -0.0889, -0.3035, 0.2625, -0.2814, -0.906, -0.8387, 0.4429, -0.413, 0.1888, 0.0893, -0.1023,
+    0.2938, 0.3773, -0.5666, -0.8018, -0.1937, 1.1646, 1.0433,
+  ],
+} as const;
+
+function precisionEnv(c: PrecisionCase, def: JugglerDef): ThrowEnv {
+  return strokeEnv(
+    c.value,
+    c.handPeriodS,
+    c.dwellRatio,
+    c.timeLeftS / (c.handPeriodS * c.dwellRatio),
+    def,
+  );
+}
+
+/** Aimed error, landing miss and release offset of one stroke of a precision case. */
+export function precisionOutcome(
+  c: PrecisionCase,
+  stroke: ArrayLike<number>,
+  segments: number,
+  def: JugglerDef = defaultJugglerDef(),
+  env: ThrowEnv = precisionEnv(c, def),
+): { aimedError: number; landingMissM: number; offsetM: number; wantedMps: number } {
+  const info = runStroke(env, c.timeLeftS, stroke, segments);
+  const task = env.episode!;
+  const wantedMps = Math.hypot(task.wantedVx, task.wantedVy);
+  if (!info) return { aimedError: Infinity, landingMissM: Infinity, offsetM: Infinity, wantedMps };
+  return {
+    aimedError: Number(info.aimedVelocityError),
+    landingMissM: Number(info.landingMissM),
+    offsetM: Number(info.positionErrorM),
+    wantedMps,
+  };
+}
+
+/**
+ * The most precise stroke the body makes for `c`: a cross-entropy search that minimises the aimed
+ * error of strokes released within PRECISION_MAX_OFFSET_M of the throw point. No policy or
+ * controller is involved, so what it finds is a precision this body has (a search can miss better).
+ */
+export function measurePrecision(
+  c: PrecisionCase,
+  search: ReachSearch = DEFAULT_PRECISION_SEARCH,
+  def: JugglerDef = defaultJugglerDef(),
+): PrecisionResult {
+  const env = precisionEnv(c, def);
+  let best = {
+    aimedError: Infinity,
+    landingMissM: Infinity,
+    offsetM: Infinity,
+    wantedMps: 0,
+    stroke: [] as number[],
+  };
+  const episodes = crossEntropySearch(search.segments * 3, search, 0.002, (p) => {
+    const r = precisionOutcome(c, p, search.segments, def, env);
+    const inside = r.offsetM <= PRECISION_MAX_OFFSET_M;
+    if (inside && r.aimedError < best.aimedError) best = { ...r, stroke: Array.from(p) };
+    return -(Math.min(r.aimedError, 10) + (inside ? 0 : 1));
+  });
+  return { ...c, ...best, episodes };
 }
 
 /** Replays a stored stroke of a reach case (the witness of a figure). */

@@ -4,7 +4,11 @@ import { describe, expect, it } from 'vitest';
 import {
   MAX_RELEASE_OFFSET_M,
   MAX_SIDEWAYS,
+  measurePrecision,
   measureReach,
+  PRECISION_MAX_OFFSET_M,
+  PRECISION_WITNESS,
+  precisionOutcome,
   REACH_WITNESS,
   strokeOutcome,
 } from '../../src/env/bodyReach';
@@ -30,5 +34,29 @@ describe('body reach', () => {
     expect(r.sidewaysFraction).toBeLessThan(MAX_SIDEWAYS);
     const again = strokeOutcome({ value: 11, timeLeftS: 0.35 }, r.stroke, 6);
     expect(again.speed).toBeCloseTo(r.reachMps, 9);
+  });
+
+  it('the stored precise stroke lands a 12.9 m/s throw within millimetres: the body is that precise', () => {
+    const w = PRECISION_WITNESS;
+    const r = precisionOutcome(w.case, w.stroke, w.segments);
+    expect(r.wantedMps).toBeGreaterThan(12.9);
+    // The learned throws miss such throws by 1-1.5 % (0.2-0.3 m/s sideways): the policy's limit.
+    expect(r.aimedError).toBeLessThan(0.001);
+    expect(r.landingMissM).toBeLessThan(0.01);
+    expect(r.offsetM).toBeLessThanOrEqual(PRECISION_MAX_OFFSET_M);
+  });
+
+  it('a small precision search finds a high throw more precise than the learned throw', () => {
+    const c = { value: 11, handPeriodS: 0.55, dwellRatio: 0.7, timeLeftS: 0.3 };
+    const r = measurePrecision(c, {
+      segments: 6,
+      population: 96,
+      elites: 10,
+      iterations: 40,
+      seed: 3,
+    });
+    expect(r.offsetM).toBeLessThanOrEqual(PRECISION_MAX_OFFSET_M);
+    expect(r.aimedError).toBeLessThan(0.01);
+    expect(precisionOutcome(c, r.stroke, 6).aimedError).toBeCloseTo(r.aimedError, 12);
   });
 });
