@@ -300,20 +300,25 @@ export function measurePrecision(
   def: JugglerDef = defaultJugglerDef(),
 ): PrecisionResult {
   const env = precisionEnv(c, def);
+  // The case's wanted speed is the same in every episode: reported even if no stroke counts.
+  let wantedMps = 0;
   let best = {
     aimedError: Infinity,
     landingMissM: Infinity,
     offsetM: Infinity,
-    wantedMps: 0,
     stroke: [] as number[],
   };
   const episodes = crossEntropySearch(search.segments * 3, search, 0.002, (p) => {
     const r = precisionOutcome(c, p, search.segments, def, env);
+    wantedMps = r.wantedMps;
     const inside = r.offsetM <= PRECISION_MAX_OFFSET_M;
-    if (inside && r.aimedError < best.aimedError) best = { ...r, stroke: Array.from(p) };
+    if (inside && r.aimedError < best.aimedError) {
+      const { aimedError, landingMissM, offsetM } = r;
+      best = { aimedError, landingMissM, offsetM, stroke: Array.from(p) };
+    }
     return -(Math.min(r.aimedError, 10) + (inside ? 0 : 1));
   });
-  return { ...c, ...best, episodes };
+  return { ...c, ...best, wantedMps, episodes };
 }
 
 /** Replays a stored stroke of a reach case (the witness of a figure). */
