@@ -6,6 +6,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSiteswap } from '../../src/siteswap';
 import {
+  BEATS_TIMEOUT_MS,
   debugSnapshot,
   openApp,
   openBrowser,
@@ -194,11 +195,13 @@ describe('the app', () => {
     await page.keyboard.press('Control+A');
     await page.keyboard.type('97531');
     await page.keyboard.press('Enter');
-    await expect.poll(() => page.locator('#f-balls').textContent()).toBe('5');
+    await expect
+      .poll(() => page.locator('#f-balls').textContent(), { timeout: BEATS_TIMEOUT_MS })
+      .toBe('5');
     await expect.poll(() => new URL(page.url()).searchParams.get('pattern')).toBe('97531');
     // Switched while juggling: the director announces the transition.
     await expect
-      .poll(() => page.locator('#f-change').textContent(), { timeout: 20_000 })
+      .poll(() => page.locator('#f-change').textContent(), { timeout: BEATS_TIMEOUT_MS })
       .toContain('97531');
     await waitFrames(page, 30);
     await page.screenshot({ path: join(RESULTS_DIR, 'app-97531.png') });
@@ -225,13 +228,17 @@ describe('the app', () => {
     await waitFrames(page, 20);
     await page.getByRole('button', { name: 'Add a ball' }).click();
     // The count changes when the session begins the new pattern, some simulated beats after the
-    // click: on a loaded machine the frames (and so the beats) come slowly (5.8 s in one CI run).
-    await expect.poll(() => page.locator('#f-balls').textContent(), { timeout: 10_000 }).toBe('4');
+    // click (harness.ts, BEATS_TIMEOUT_MS).
     await expect
-      .poll(() => page.locator('#f-change').textContent(), { timeout: 20_000 })
+      .poll(() => page.locator('#f-balls').textContent(), { timeout: BEATS_TIMEOUT_MS })
+      .toBe('4');
+    await expect
+      .poll(() => page.locator('#f-change').textContent(), { timeout: BEATS_TIMEOUT_MS })
       .toContain('4');
     await page.getByRole('button', { name: 'Remove a ball' }).click();
-    await expect.poll(() => page.locator('#f-balls').textContent(), { timeout: 10_000 }).toBe('3');
+    await expect
+      .poll(() => page.locator('#f-balls').textContent(), { timeout: BEATS_TIMEOUT_MS })
+      .toBe('3');
     await page.close();
   });
 

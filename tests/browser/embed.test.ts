@@ -19,6 +19,7 @@ import { ACTION_SIZE } from '../../src/env/actions';
 import { CATCH_OBS_SIZE, THROW_OBS_SIZE } from '../../src/env/observations';
 import { fixtureMetadata, linearTanhModel, nanModel } from './onnxFixture';
 import {
+  BEATS_TIMEOUT_MS,
   debugSnapshot,
   freePort,
   openBrowser,
@@ -178,7 +179,7 @@ describe('embedding', () => {
     await page.waitForFunction(() => 'cascadeDebug' in globalThis);
     // The balls after the first are fed in over the first beats: wait for all 3 on stage.
     await expect
-      .poll(async () => (await debugSnapshot(page))?.ballCount, { timeout: 10_000 })
+      .poll(async () => (await debugSnapshot(page))?.ballCount, { timeout: BEATS_TIMEOUT_MS })
       .toBe(3);
     const a = await debugSnapshot(page);
     await waitFrames(page, 20);

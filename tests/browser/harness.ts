@@ -109,6 +109,14 @@ export async function openBrowser(options: BrowserOptions = {}): Promise<Browser
   }
 }
 
+/**
+ * How long a test waits for the juggler to reach a state that takes simulated beats: a new pattern
+ * begun (after a transition's throws or a ball fed in), the balls of a start all on stage.
+ * Simulated time moves with the frames, and on a loaded machine they come slowly: one clean-clone
+ * run needed 5.8 s for a ball added, another more than 20 s for a switch from `51` to `4`.
+ */
+export const BEATS_TIMEOUT_MS = 60_000;
+
 /** Wait until the page's debug hook has drawn at least `n` more frames than now. */
 export async function waitFrames(page: Page, n: number, timeoutMs = 30_000): Promise<void> {
   const start = await page.evaluate(

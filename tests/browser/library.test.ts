@@ -4,7 +4,13 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PATTERN_LIBRARY } from '../../src/ui/patternLibrary';
-import { debugSnapshot, openApp, openBrowser, waitFrames, type BrowserSession } from './harness';
+import {
+  BEATS_TIMEOUT_MS,
+  debugSnapshot,
+  openApp,
+  openBrowser,
+  type BrowserSession,
+} from './harness';
 
 let b: BrowserSession;
 
@@ -50,8 +56,10 @@ describe('pattern library panel', () => {
     await page.waitForURL(/pattern=71/);
     await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
     expect(await page.locator('#pattern').inputValue()).toBe('71');
-    await waitFrames(page, 5);
-    expect((await debugSnapshot(page))!.ballCount).toBe(4);
+    // The balls after the first two are fed in over the first beats (directorStartup.ts).
+    await expect
+      .poll(async () => (await debugSnapshot(page))!.ballCount, { timeout: BEATS_TIMEOUT_MS })
+      .toBe(4);
     await page.close();
   });
 
@@ -73,9 +81,10 @@ describe('pattern library panel', () => {
     expect(await page.locator('#pattern').inputValue()).toBe('<3p|3p>');
     await expect.poll(() => page.locator('#pattern-issues').textContent()).toContain('passing');
     // Two balls start in the hands; the third is fed in a moment later (directorStartup.ts), so
-    // the count is polled: after five frames a clean-clone CI run once saw only the two.
-    await waitFrames(page, 5);
-    await expect.poll(async () => (await debugSnapshot(page))!.ballCount).toBe(3);
+    // the count is polled (after five frames a clean-clone CI run once saw only the two).
+    await expect
+      .poll(async () => (await debugSnapshot(page))!.ballCount, { timeout: BEATS_TIMEOUT_MS })
+      .toBe(3);
     await expect.poll(() => pattern(page)).toBe('3');
     await page.close();
   });

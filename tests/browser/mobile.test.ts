@@ -4,6 +4,7 @@
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import {
+  BEATS_TIMEOUT_MS,
   debugSnapshot,
   openApp,
   openBrowser,
@@ -99,7 +100,9 @@ describe('on a 390×844 touch screen', () => {
     await page.keyboard.press('Control+A');
     await page.keyboard.type('97531');
     await page.keyboard.press('Enter');
-    await expect.poll(() => page.locator('#f-balls').textContent()).toBe('5');
+    await expect
+      .poll(() => page.locator('#f-balls').textContent(), { timeout: BEATS_TIMEOUT_MS })
+      .toBe('5');
 
     // Pause by tapping: simulated time stops while frames are still drawn.
     await page.tap('#play');

@@ -5,7 +5,7 @@
 // the analysis panel (prime or composite, orbits, excitation, time reversal).
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { openApp, openBrowser, waitFrames, type BrowserSession } from './harness';
+import { BEATS_TIMEOUT_MS, openApp, openBrowser, waitFrames, type BrowserSession } from './harness';
 
 let b: BrowserSession;
 
@@ -31,7 +31,7 @@ async function find(page: Page, fields: Record<string, string>): Promise<void> {
 async function enter(page: Page, text: string): Promise<void> {
   await page.locator('#pattern').fill(text);
   await page.locator('#pattern').press('Enter');
-  await expect.poll(() => pattern(page), { timeout: 20_000 }).toBe(text);
+  await expect.poll(() => pattern(page), { timeout: BEATS_TIMEOUT_MS }).toBe(text);
 }
 
 describe('pattern finder', () => {
@@ -50,12 +50,12 @@ describe('pattern finder', () => {
     expect(await page.locator('#finder-results li').first().textContent()).toContain('composite');
 
     await page.getByRole('button', { name: 'Juggle 531' }).click();
-    await expect.poll(() => pattern(page), { timeout: 20_000 }).toBe('531');
+    await expect.poll(() => pattern(page), { timeout: BEATS_TIMEOUT_MS }).toBe('531');
     expect(await page.locator('#pattern').inputValue()).toBe('531');
 
     await page.getByRole('button', { name: 'Juggle 441' }).focus();
     await page.keyboard.press('Enter');
-    await expect.poll(() => pattern(page), { timeout: 20_000 }).toBe('441');
+    await expect.poll(() => pattern(page), { timeout: BEATS_TIMEOUT_MS }).toBe('441');
     await page.close();
   });
 
@@ -162,7 +162,7 @@ describe('transition planner', () => {
     expect(pattern(page)).toBe('3');
 
     await page.getByRole('button', { name: 'Apply' }).click();
-    await expect.poll(() => pattern(page), { timeout: 20_000 }).toBe('51');
+    await expect.poll(() => pattern(page), { timeout: BEATS_TIMEOUT_MS }).toBe('51');
     expect(await page.locator('#pattern').inputValue()).toBe('51');
     await expect
       .poll(() => page.locator('#planner-from').textContent())
@@ -176,7 +176,7 @@ describe('transition planner', () => {
     await expect.poll(() => page.locator('#planner-notation').textContent()).toMatch(/\d/);
     expect(await page.locator('#planner-result').textContent()).toContain('a new ball');
     await to.press('Enter');
-    await expect.poll(() => pattern(page), { timeout: 20_000 }).toBe('4');
+    await expect.poll(() => pattern(page), { timeout: BEATS_TIMEOUT_MS }).toBe('4');
     await page.close();
   });
 });
