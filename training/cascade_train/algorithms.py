@@ -101,22 +101,27 @@ class EpisodeDecayNoise(VectorizedActionNoise):
 
 
 class _SplitLearningRates:
-    """Mixin: actor and critic optimisers get their own constant learning rates (SB3 has one)."""
+    """Mixin: actor and critic optimisers get their own learning rates (SB3 has one), constant or
+    falling linearly over the budget to `lr_final` times their start."""
 
     actor_lr: float = TABLE1["actor_lr"]
     critic_lr: float = TABLE1["critic_lr"]
+    lr_final: float = 1.0
     # After a behaviour-cloning warm start the actor stays put (lr 0) for this many updates, so
     # the critic learns the cloned policy's value before the actor follows its gradient.
     actor_freeze_updates: int = 0
 
     def _update_learning_rate(self, optimizers: Any) -> None:
         # TD3.train passes [actor.optimizer, critic.optimizer] in this order.
-        actor_lr = 0.0 if self._n_updates < self.actor_freeze_updates else self.actor_lr
-        for optimizer, lr in zip(optimizers, (actor_lr, self.critic_lr), strict=True):
+        # SB3 moves _current_progress_remaining from 1 to 0 over the run's total_timesteps.
+        scale = self.lr_final + (1.0 - self.lr_final) * self._current_progress_remaining
+        actor_lr = 0.0 if self._n_updates < self.actor_freeze_updates else self.actor_lr * scale
+        critic_lr = self.critic_lr * scale
+        for optimizer, lr in zip(optimizers, (actor_lr, critic_lr), strict=True):
             for group in optimizer.param_groups:
                 group["lr"] = lr
         self.logger.record("losses/actor_lr", actor_lr)
-        self.logger.record("losses/critic_lr", self.critic_lr)
+        self.logger.record("losses/critic_lr", critic_lr)
 
 
 class CascadeTD3(_SplitLearningRates, TD3):

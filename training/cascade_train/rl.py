@@ -59,6 +59,8 @@ class RLSettings:
     velocity gap (throw)"""
     actor_lr: float = 3e-4
     critic_lr: float = 3e-4
+    lr_final: float = 1.0
+    """both learning rates fall linearly over the steps to this fraction of their start (1: constant)"""
     gamma: float = 0.99
     n_steps: int = 3
     """n-step returns in the critic's target"""
@@ -88,6 +90,9 @@ class RLSettings:
     actor_average: float = 0.999
     """decay per vectorised step of an average of the actor's weights that is validated beside
     the actor (0: off; 0.999 averages over about 1000 vectorised steps, 4000 updates)"""
+    more_averages: tuple[float, ...] = ()
+    """decays of further averages validated beside it (columns average_<decay>_*), each of which
+    may become the export; they do not change what is learned"""
     eval_every: int = 20_000
     """env transitions between validations of the deterministic actor"""
     eval_episodes: int = 200
@@ -254,6 +259,7 @@ def make_model(s: RLSettings, env):
         )
     model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
     model.actor_lr, model.critic_lr = float(s.actor_lr), float(s.critic_lr)
+    model.lr_final = float(s.lr_final)
     return model
 
 
@@ -290,7 +296,8 @@ class Monitor(BaseCallback):
         self.cut_short = False
         self.best: dict | None = None
         self.best_state: dict | None = None
-        self.ema: dict | None = None
+        # decay -> the average of the actor's weights (None before the first update)
+        self.emas: dict[float, dict | None] = {d: None for d in (s.actor_average, *s.more_averages) if d > 0}
         self.episodes = 0
         self.curve = run_dir / "curve.csv"
         self.bar = tqdm(unit="step", disable=not s.progress, dynamic_ncols=True, total=None)
@@ -312,16 +319,17 @@ class Monitor(BaseCallback):
             **m,
         }
         candidates = [(m["score"], "actor", actor.state_dict())]
-        if self.s.actor_average > 0:
+        for decay, ema in self.emas.items():
+            name = "average" if decay == self.s.actor_average else f"average_{decay:g}"
             # Same columns in every row: before the first update there is no average yet (NaN).
             averaged = dict.fromkeys(m, float("nan"))
-            if self.ema is not None:
+            if ema is not None:
                 live = {k: v.clone() for k, v in actor.state_dict().items()}
-                actor.load_state_dict(self.ema)
+                actor.load_state_dict(ema)
                 averaged = self.validator.run(actor)
                 actor.load_state_dict(live)
-                candidates.append((averaged["score"], "average", self.ema))
-            row.update({f"average_{k}": v for k, v in averaged.items()})
+                candidates.append((averaged["score"], name, ema))
+            row.update({f"{name}_{k}": v for k, v in averaged.items()})
         new = not self.curve.exists()
         with self.curve.open("a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(row))
@@ -340,17 +348,17 @@ class Monitor(BaseCallback):
     def update_average(self) -> None:
         """Exponential moving average of the actor's weights (Polyak averaging for evaluation):
         the actor's own weights jitter from update to update, their average much less."""
-        d = self.s.actor_average
-        if d <= 0 or self.model._n_updates == 0:
+        if not self.emas or self.model._n_updates == 0:
             return
         current = self.model.actor.state_dict()
-        if self.ema is None:
-            self.ema = {k: v.detach().clone() for k, v in current.items()}
-            return
-        with th.no_grad():
-            for k, v in current.items():
-                if v.dtype.is_floating_point:
-                    self.ema[k].mul_(d).add_(v, alpha=1 - d)
+        for d, ema in self.emas.items():
+            if ema is None:
+                self.emas[d] = {k: v.detach().clone() for k, v in current.items()}
+                continue
+            with th.no_grad():
+                for k, v in current.items():
+                    if v.dtype.is_floating_point:
+                        ema[k].mul_(d).add_(v, alpha=1 - d)
 
     def _on_training_start(self) -> None:
         self.started = time.monotonic()
@@ -439,6 +447,8 @@ def parse(argv: list[str]) -> RLSettings:
         raise SystemExit(f"usage: python -m cascade_train.rl {'|'.join(RECIPES)} [--help] [OPTIONS]")
     task = argv[0]
     s = tyro.cli(RLSettings, default=RECIPES[task], args=argv[1:], prog=f"python -m cascade_train.rl {task}")
+    if not 0.0 <= s.lr_final <= 1.0:
+        raise SystemExit(f"python -m cascade_train.rl: --lr-final must be within 0-1, not {s.lr_final}")
     return replace(s, task=task)
 
 

@@ -95,7 +95,8 @@ def summary_result(summary: dict) -> dict:
     """A finished run's row: the validation figures of the actor it exported (the actor itself or
     the average of its weights), its budget and updates."""
     validation = summary.get("validation") or {}
-    prefix = "average_" if validation.get("exported") == "average" else ""
+    exported = validation.get("exported", "actor")
+    prefix = "" if exported == "actor" else f"{exported}_"
     figures = {k.removeprefix(prefix): v for k, v in validation.items() if k.startswith(prefix)}
     return {
         "exit_code": 0,

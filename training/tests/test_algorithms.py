@@ -48,6 +48,11 @@ def test_models_get_separate_actor_and_critic_learning_rates():
             assert model.actor.optimizer.param_groups[0]["lr"] == 1e-4
             assert model.critic.optimizer.param_groups[0]["lr"] == 1e-3
             assert model.actor.mu[0].in_features == 4 and model.actor.mu[0].out_features == 512
+            # lr_final: both rates fall linearly with SB3's progress (1 at the start, 0 at the end).
+            model.lr_final, model._current_progress_remaining = 0.1, 0.5
+            model._update_learning_rate([model.actor.optimizer, model.critic.optimizer])
+            assert np.isclose(model.actor.optimizer.param_groups[0]["lr"], 1e-4 * 0.55)
+            assert np.isclose(model.critic.optimizer.param_groups[0]["lr"], 1e-3 * 0.55)
     finally:
         env.close()
 

@@ -4,6 +4,7 @@ through the reproduce line; bad input stops with one line."""
 
 import csv
 import json
+import math
 import shlex
 
 import numpy as np
@@ -19,13 +20,18 @@ def tiny_run(run_dir, **settings) -> rl.RLSettings:
 
 
 def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
-    s = tiny_run(tmp_path / "rl-test-reach-td3-s0", steps=6_000, eval_every=1_500, eval_episodes=16)
+    s = tiny_run(
+        tmp_path / "rl-test-reach-td3-s0", steps=6_000, eval_every=1_500, eval_episodes=16, more_averages=(0.99,)
+    )
     summary = rl.train(s)
     with (s.run_dir / "curve.csv").open() as f:
         curve = list(csv.DictReader(f))
     assert list(curve[0])[:6] == ["env_steps", "wall_seconds", "updates", "noise_sigma", "episodes", "success"]
     assert int(curve[0]["env_steps"]) == 0  # the untrained actor is where the curve starts
     assert float(curve[-1]["success"]) > float(curve[0]["success"]), "no improvement on the test env"
+    # Each average has its own columns, empty (NaN) before the first update.
+    assert math.isnan(float(curve[0]["average_0.99_success"]))
+    assert 0 <= float(curve[-1]["average_0.99_success"]) <= 1
     meta = json.loads((s.run_dir / "export" / "test-reach.json").read_text())
     assert meta["algorithm"] == "TD3"
     assert meta["referenceQueries"] == 0
@@ -35,6 +41,7 @@ def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
     assert meta["reproduce"].startswith(
         "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl test-reach"
     )
+    assert "--more-averages 0.99" in meta["reproduce"]
     assert (tmp_path / "learning-curve-rl-test-reach.png").stat().st_size > 1000
 
 
