@@ -753,8 +753,15 @@ export class Director implements JugglerSession {
       if (!(b.status === 'air' || b.status === 'held') || (b.last && skip.has(b.last))) continue;
       // A 1 released early for a beat not executed yet is still that beat's ball, for the plan.
       const early = b.status === 'air' && b.last && !b.last.fed && b.last.beat >= this.nextBeat;
+      // A ball whose beat has been executed but not yet thrown (a release the timing noise made
+      // late, or a late catch to be thrown on) is, for the plan, where that throw will take it.
+      const owed = this.owedThrow(b);
       slots.push(
-        early ? { hand: b.last!.hand, beat: b.last!.beat } : { hand: b.hand, beat: b.dueBeat },
+        early
+          ? { hand: b.last!.hand, beat: b.last!.beat }
+          : owed
+            ? { hand: owed.dest, beat: owed.landBeat }
+            : { hand: b.hand, beat: b.dueBeat },
       );
     }
     for (const f of this.feeds)
@@ -763,13 +770,37 @@ export class Director implements JugglerSession {
     return slots;
   }
 
+  /**
+   * The throw an executed beat still owes ball `b`: the deferred release of the ball its hand
+   * holds, or the late catch's throw for the ball coming down into an empty hand. Null if none.
+   */
+  private owedThrow(b: BallBook): PlannedThrow | null {
+    if (b.status === 'held') {
+      const d = this.deferred[b.hand];
+      return d && this.world.heldBall(b.hand) === b.id ? d : null;
+    }
+    const l = b.status === 'air' ? this.late[b.hand] : null;
+    return l && l.entry.beat === b.dueBeat && this.incomingFor(b.hand) === b ? l.entry : null;
+  }
+
   /** Balls whose flight is already fixed (in the air, or fed in later), leaving out `without`'s. */
   private airborneBalls(without: readonly PendingFeed[] = []): AirborneBall[] {
     const skip = new Set(without.map((f) => f.record));
     const out: AirborneBall[] = [];
-    for (const b of this.balls.values())
-      if (b.status === 'air' && !(b.last && skip.has(b.last)))
-        out.push({ hand: b.hand, beat: b.dueBeat, catchTimeS: b.catchTimeS });
+    for (const b of this.balls.values()) {
+      if (b.last && skip.has(b.last)) continue;
+      if (b.status === 'air') out.push({ hand: b.hand, beat: b.dueBeat, catchTimeS: b.catchTimeS });
+      // A release the timing noise delayed: its throw is fixed, only not made yet.
+      const d = b.status === 'held' ? this.owedThrow(b) : null;
+      if (d) {
+        const releaseS = this.releaseTimeS(d);
+        out.push({
+          hand: d.dest,
+          beat: d.landBeat,
+          catchTimeS: releaseS + this.flightS(d, releaseS),
+        });
+      }
+    }
     for (const f of this.feeds)
       if (!skip.has(f.record))
         out.push({

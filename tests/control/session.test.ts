@@ -27,6 +27,22 @@ async function run(s: JugglerSession, steps: number): Promise<void> {
 }
 
 describe('the juggler session', () => {
+  it('switches while a release the timing noise made late is still owed', async () => {
+    // With the human noise and seed 0, the beat due at 7.1 s is executed a step or two before
+    // its late release. A switch asked then once planned that ball as due on the executed beat
+    // and was refused ("does not fit the balls in play"); every step around it must switch.
+    for (let steps = 700; steps <= 720; steps++) {
+      const r = createJugglerSession({
+        pattern: '3',
+        options: { handPeriodS: 0.5, dwellRatio: 0.7, noiseScale: 1, seed: 0 },
+        policies: createReferencePolicies(),
+      });
+      if (!r.ok) throw new Error(r.message);
+      await run(r.session, steps);
+      expect([steps, r.session.setPattern('531')]).toEqual([steps, { ok: true }]);
+    }
+  });
+
   it('takes a parsed pattern and juggles it exactly as its text', async () => {
     const pattern = parsed('531');
     const fromPattern = start(pattern);
