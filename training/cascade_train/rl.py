@@ -436,7 +436,9 @@ def train(s: RLSettings) -> dict:
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
     from .plot import plot_rl_curves
 
-    summary["curve"] = str(plot_rl_curves(s.task, run_dir.parent))
+    # Beside the runs, never into docs/: the docs' curves are drawn from chosen runs (docs/training.md).
+    curve = run_dir.parent / f"learning-curve-rl-{s.task}.png"
+    summary["curve"] = str(plot_rl_curves(s.task, run_dir.parent, out=curve))
     if s.install:
         install_policy(export_dir, s.task)
     return summary
