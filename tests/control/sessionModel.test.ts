@@ -4,16 +4,25 @@
 import { describe, expect, it } from 'vitest';
 import { Director } from '../../src/control/director';
 import { createDirectorNotation } from '../../src/control/directorNotation';
+import { ExecutionNoise } from '../../src/control/executionNoise';
 import { parseSiteswap } from '../../src/siteswap';
 import { KinematicWorld, zeroPolicy } from './kinematicWorld';
 import { checkSessionModel, type Stage } from './sessionModel';
 
 const SETTINGS = { handPeriodS: 0.5, dwellRatio: 0.7 };
 
+/** The human timing noise of the release, with the velocity left exact (perfect hands still). */
+class TimingOnly extends ExecutionNoise {
+  releaseVelocity(v: readonly [number, number]): [number, number] {
+    return [v[0], v[1]];
+  }
+}
+
 function kinematicStage(
   pattern: string,
   policyVariant = 0,
   reachMps?: number,
+  noise: ExecutionNoise | null = null,
 ): Stage & { world: KinematicWorld } {
   const r = parseSiteswap(pattern);
   if (!r.ok) throw new Error(`bad test pattern ${pattern}`);
@@ -29,6 +38,7 @@ function kinematicStage(
     handPeriodS: SETTINGS.handPeriodS,
     windMps2: 0,
     reachMps,
+    noise,
   });
   const onStage = () => world.balls.filter((b) => b.state === 'air' || b.state === 'held').length;
   return { session, onStage, world };
@@ -42,6 +52,19 @@ describe('the session as a model (kinematic world)', () => {
   it('keeps the pattern and the balls on stage in agreement under random action sequences (300; MODEL_RUNS)', async () => {
     await checkSessionModel((p, v) => kinematicStage(p, v), {
       runs: Number(process.env.MODEL_RUNS ?? 300),
+      seed: Number(process.env.MODEL_SEED ?? 152027),
+      settleSteps: 1200,
+      perfectHands: true,
+    });
+  });
+});
+
+describe('the session as a model, releases late and early by the timing noise', () => {
+  // A beat can be executed steps before its ball leaves the hand (or after an early one left):
+  // switches asked then once were refused.
+  it('keeps the same agreement with the human timing noise (100; MODEL_RUNS)', async () => {
+    await checkSessionModel((p, v) => kinematicStage(p, v, undefined, new TimingOnly(1, 7)), {
+      runs: Number(process.env.MODEL_RUNS ?? 100),
       seed: Number(process.env.MODEL_SEED ?? 152027),
       settleSteps: 1200,
       perfectHands: true,
