@@ -13,7 +13,7 @@ const SETTINGS = { handPeriodS: 0.5, dwellRatio: 0.7 };
 
 /** The human timing noise of the release, with the velocity left exact (perfect hands still). */
 class TimingOnly extends ExecutionNoise {
-  releaseVelocity(v: readonly [number, number]): [number, number] {
+  override releaseVelocity(v: readonly [number, number]): [number, number] {
     return [v[0], v[1]];
   }
 }
