@@ -88,12 +88,17 @@ RL_METRICS = {
 }
 
 
+def rl_curve_name(task: str) -> str:
+    """The file name of a task's RL curves (in docs/, or beside the runs they show)."""
+    return f"learning-curve-rl-{task}.png"
+
+
 def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
     """The deterministic actor's validation metrics of every `rl-<task>-*` run (curve.csv), against
     env steps and against wall clock: solid the actor, dashed the average of its weights."""
     if out is None:
         official = task not in TEST_ENVS and runs_dir.resolve() == RUNS_DIR.resolve()
-        out = (DOCS_DIR if official else runs_dir) / f"learning-curve-rl-{task}.png"
+        out = (DOCS_DIR if official else runs_dir) / rl_curve_name(task)
     metrics = RL_METRICS.get(task, [("success", "validation success", None, False)])
     runs = sorted(p for p in runs_dir.glob(f"rl-{task}-*") if (p / "curve.csv").exists())
     fig, axes = plt.subplots(len(metrics), 2, figsize=(12, 4 * len(metrics)), squeeze=False)

@@ -319,17 +319,17 @@ class Monitor(BaseCallback):
             **m,
         }
         candidates = [(m["score"], "actor", actor.state_dict())]
+        live = {k: v.clone() for k, v in actor.state_dict().items()}
         for decay, ema in self.emas.items():
             name = "average" if decay == self.s.actor_average else f"average_{decay:g}"
             # Same columns in every row: before the first update there is no average yet (NaN).
             averaged = dict.fromkeys(m, float("nan"))
             if ema is not None:
-                live = {k: v.clone() for k, v in actor.state_dict().items()}
                 actor.load_state_dict(ema)
                 averaged = self.validator.run(actor)
-                actor.load_state_dict(live)
                 candidates.append((averaged["score"], name, ema))
             row.update({f"{name}_{k}": v for k, v in averaged.items()})
+        actor.load_state_dict(live)
         new = not self.curve.exists()
         with self.curve.open("a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(row))
@@ -434,10 +434,10 @@ def train(s: RLSettings) -> dict:
         **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")},
     }
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
-    from .plot import plot_rl_curves
+    from .plot import plot_rl_curves, rl_curve_name
 
     # Beside the runs, never into docs/: the docs' curves are drawn from chosen runs (docs/training.md).
-    curve = run_dir.parent / f"learning-curve-rl-{s.task}.png"
+    curve = run_dir.parent / rl_curve_name(s.task)
     summary["curve"] = str(plot_rl_curves(s.task, run_dir.parent, out=curve))
     if s.install:
         install_policy(export_dir, s.task)
