@@ -145,7 +145,7 @@ RECIPES: dict[str, RLSettings] = {
     # learning"): wind-aimed wanted velocities; the app's tempo range with the wide post-catch
     # starts (task fields throwStart*) and wind at once; the wide starts in half of the episodes.
     # Also measured worse within the budget: 128/128 and 400/300 networks, `features="release"`,
-    # the high values drawn more often, 10-step returns, half the updates per transition, and 10 %
+    # the high values drawn more often, 10-step returns, half or twice the updates per transition, 10 %
     # or 20 % of the throws aimed into a wind (which still missed the 7s in a 2 m/s² wind); throws
     # trained on the high values alone are no more precise at them.
     "throw": RLSettings(
