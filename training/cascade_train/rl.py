@@ -145,9 +145,9 @@ RECIPES: dict[str, RLSettings] = {
     # learning"): wind-aimed wanted velocities; the app's tempo range with the wide post-catch
     # starts (task fields throwStart*) and wind at once; the wide starts in half of the episodes.
     # Also measured worse within the budget: 128/128 and 400/300 networks, `features="release"`,
-    # the high values drawn more often, 10-step returns, half or twice the updates per transition, 10 %
-    # or 20 % of the throws aimed into a wind (which still missed the 7s in a 2 m/s² wind); throws
-    # trained on the high values alone are no more precise at them.
+    # the high values drawn more often, 10-step returns, half or twice the updates per transition,
+    # 10 % or 20 % of the throws aimed into a wind (which still missed the 7s in a 2 m/s² wind);
+    # throws trained on the high values alone are no more precise at them.
     "throw": RLSettings(
         task="throw",
         steps=1_000_000,
@@ -319,8 +319,10 @@ class Monitor(BaseCallback):
             "episodes": self.episodes,
             **m,
         }
-        candidates = [(m["score"], "actor", actor.state_dict())]
+        # A copy of the live weights: the actor's own candidate (the averages are loaded into the
+        # actor in turn, which would change a plain state_dict), and what it gets back after them.
         live = {k: v.clone() for k, v in actor.state_dict().items()}
+        candidates = [(m["score"], "actor", live)]
         for decay, ema in self.emas.items():
             name = "average" if decay == self.s.actor_average else f"average_{decay:g}"
             # Same columns in every row: before the first update there is no average yet (NaN).
