@@ -34,6 +34,8 @@ ISSUE_GRID = ("0.35,0.45,0.55,0.65,0.8", "0.4,0.55,0.7,0.85")  # the issue's gri
 APP_GRID = ("0.3,0.4,0.5,0.6,0.7,0.8,0.9,1.0", "0.3,0.45,0.6,0.75,0.9")  # the app's sliders
 SWEEP_CHUNKS = 30  # the sweep as this many interleaved slices (--sweep-every/--sweep-offset)
 EVAL_EPISODES, EVAL_SEED = 2000, 31337
+# Verdicts that say the pair could not be judged at all (its files, not its juggling).
+UNUSABLE = ("no-policy",)
 CATCH_SUCCESS_MIN, THROW_ERROR_MAX, ISSUE_GRID_MIN, SWEEP_MIN = 0.99, 0.03, 0.95, 0.99
 
 
@@ -108,7 +110,8 @@ def run_job(job: Job) -> Job:
         [str(tsx), "src/cli/main.ts", *job.argv], cwd=REPO_ROOT, capture_output=True, text=True, check=False
     )
     job.seconds = round(time.monotonic() - start, 1)
-    if proc.returncode != 0:
+    # Exit 1 is a verdict (a drop), not a failure: the JSON says what happened. 2 is bad usage.
+    if proc.returncode not in (0, 1):
         last = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
         job.error = f"`{job.command}` failed: {last}"
         return job
@@ -116,9 +119,19 @@ def run_job(job: Job) -> Job:
         job.lines = [json.loads(line) for line in proc.stdout.splitlines() if line.strip()]
     except json.JSONDecodeError as err:
         job.error = f"`{job.command}` printed a line that is not JSON: {err}"
-    if not job.lines and job.error is None:
-        job.error = f"`{job.command}` printed nothing"
+        return job
+    if not job.lines:
+        last = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+        job.error = f"`{job.command}` printed nothing: {last}"
+    unusable = [r for r in job.lines if r.get("verdict") in UNUSABLE]
+    if unusable:
+        job.error = f"`{job.command}`: {unusable[0]['verdict']}: {' '.join(unusable[0].get('reasons', []))[-300:]}"
     return job
+
+
+def sustained(result: dict) -> bool:
+    """No drop, and no policy handed over to the reference controller on the way."""
+    return result["drops"] == 0 and not result.get("policyNotices")
 
 
 @dataclass
@@ -158,7 +171,7 @@ def summarise(jobs: dict[str, Job]) -> list[Row]:
             jobs["evaluate/throw"].command,
         )
     )
-    dropped = [p for p in TARGET_PATTERNS if last(f"pattern/{p}")["drops"] > 0]
+    dropped = [p for p in TARGET_PATTERNS if not sustained(last(f"pattern/{p}"))]
     rows.append(
         Row(
             "the 15 target patterns, 60 s each",
@@ -170,15 +183,15 @@ def summarise(jobs: dict[str, Job]) -> list[Row]:
         )
     )
     e = last("each15")
-    rows.append(Row("3 4 5 6 --each 15", "no drop", f"{e['drops']} drops", e["drops"] == 0, jobs["each15"].command))
+    rows.append(Row("3 4 5 6 --each 15", "no drop", f"{e['drops']} drops", sustained(e), jobs["each15"].command))
     for p, w in WIND_CASES:
-        cand, base = last(f"wind/candidate/{p}/{w}")["drops"], last(f"wind/baseline/{p}/{w}")["drops"]
+        cand, base = last(f"wind/candidate/{p}/{w}"), last(f"wind/baseline/{p}/{w}")
         rows.append(
             Row(
                 f"wind {p} at {w:+d} m/s^2",
-                f"<= baseline ({base} drops)",
-                f"{cand} drops",
-                cand <= base,
+                f"<= baseline ({base['drops']} drops)",
+                f"{cand['drops']} drops" + (" (a policy was replaced)" if cand.get("policyNotices") else ""),
+                cand["drops"] <= base["drops"] and not cand.get("policyNotices"),
                 jobs[f"wind/candidate/{p}/{w}"].command,
             )
         )
@@ -236,18 +249,20 @@ def main(argv: list[str] | None = None) -> int:
     print(f"targets: {len(jobs)} commands on {rel(a.policies)}, {a.workers} at a time", file=sys.stderr, flush=True)
     done: dict[str, Job] = {}
     with ThreadPoolExecutor(max_workers=a.workers) as pool:
-        for i, fut in enumerate(as_completed([pool.submit(run_job, j) for j in jobs]), 1):
+        futures = [pool.submit(run_job, j) for j in jobs]
+        for i, fut in enumerate(as_completed(futures), 1):
             job = fut.result()
+            if job.error:  # a pair that cannot be judged: say why now, not after every other check
+                for f in futures:
+                    f.cancel()
+                print(f"targets: {job.error}", file=sys.stderr)
+                return 1
             done[job.key] = job
-            state = "FAILED" if job.error else f"{job.seconds} s"
             print(
-                f"[{i}/{len(jobs)}, {time.monotonic() - start:.0f} s] {job.key}: {state}", file=sys.stderr, flush=True
+                f"[{i}/{len(jobs)}, {time.monotonic() - start:.0f} s] {job.key}: {job.seconds} s",
+                file=sys.stderr,
+                flush=True,
             )
-    errors = [j.error for j in done.values() if j.error]
-    if errors:
-        for err in errors[:5]:
-            print(f"targets: {err}", file=sys.stderr)
-        return 1
     rows = summarise(done)
     width = max(len(r.target) for r in rows)
     for r in rows:
@@ -265,6 +280,7 @@ def main(argv: list[str] | None = None) -> int:
             "rows": [r.__dict__ for r in rows],
             "allMet": not missed,
         }
+        a.out.parent.mkdir(parents=True, exist_ok=True)
         a.out.write_text(json.dumps(table, indent=1) + "\n")
     return 0 if not missed else 1
 

@@ -1,6 +1,7 @@
 """The shipping check of a candidate pair: its plan, its table, its bad input, and the CLI's JSON
 that the table reads (tiny versions of each kind of command, on the committed pair)."""
 
+import json
 from pathlib import Path
 
 from cascade_train import targets
@@ -88,3 +89,23 @@ def test_the_cli_prints_what_the_table_reads():
     assert grid["withinReach"] == 1 and grid["sustainedWithinReach"] == 1
     patterns = [r for r in out["sweep/0"].lines if "sweep" not in r]
     assert patterns and all(r["verdict"] == "sustained" and r["patterns"] for r in patterns)
+
+
+def test_a_pair_that_cannot_be_used_is_an_error_not_a_drop(tmp_path: Path):
+    for f in POLICIES_DIR.iterdir():
+        (tmp_path / f.name).write_bytes(f.read_bytes())
+    meta = json.loads((tmp_path / "catch.json").read_text())
+    meta["envSpecHash"] = "0" * 64
+    (tmp_path / "catch.json").write_text(json.dumps(meta))
+    job = targets.run_job(
+        targets.Job(
+            "pattern/3", ["juggle", "--noise", "0", "--json", "--seconds", "2", "--policies", str(tmp_path), "3"]
+        )
+    )
+    assert job.error is not None and "no-policy" in job.error and "env spec" in job.error
+
+
+def test_a_policy_handed_to_the_reference_is_not_sustained():
+    assert targets.sustained({"drops": 0, "policyNotices": []})
+    assert not targets.sustained({"drops": 0, "policyNotices": ["the throw policy was replaced"]})
+    assert not targets.sustained({"drops": 2})
