@@ -147,7 +147,9 @@ RECIPES: dict[str, RLSettings] = {
     # Also measured worse within the budget: 128/128 and 400/300 networks, `features="release"`,
     # the high values drawn more often, 10-step returns, half or twice the updates per transition,
     # 10 % or 20 % of the throws aimed into a wind (which still missed the 7s in a 2 m/s² wind);
-    # throws trained on the high values alone are no more precise at them.
+    # throws trained on the high values alone are no more precise at them. Slower target
+    # networks (--tau 0.002) gave seed 0 better wind and tempo but a worse sweep, and seeds 1-2 no
+    # better than the recipe's: the seed, not tau, decides a run within its first 100k steps.
     "throw": RLSettings(
         task="throw",
         steps=1_000_000,
