@@ -29,7 +29,7 @@ from pathlib import Path
 
 from .metadata import policy_files as metadata_files
 from .metadata import write_metadata
-from .paths import POLICIES_DIR, REPO_ROOT, RUNS_DIR
+from .paths import POLICIES_DIR, REPO_ROOT, RUNS_DIR, rel
 
 PY = "training/.venv/bin/python"
 
@@ -47,14 +47,6 @@ class Stage:
 def policy_files(role: str, folder: str) -> list[str]:
     """The three files of an exported policy (ONNX, metadata, golden vectors) in `folder`."""
     return [f"{folder}/{f}" for f in metadata_files(role)]
-
-
-def rel(path: Path) -> str:
-    """`path` relative to the repository root when it is inside it (commands stay portable)."""
-    try:
-        return str(path.resolve().relative_to(REPO_ROOT))
-    except ValueError:
-        return str(path)
 
 
 def clone_stages(

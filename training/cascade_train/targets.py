@@ -22,7 +22,7 @@ from pathlib import Path
 
 import tyro
 
-from .paths import POLICIES_DIR, REPO_ROOT
+from .paths import POLICIES_DIR, REPO_ROOT, rel
 
 # The issue-5 list: the patterns every shipped pair juggles for 60 s without a drop.
 TARGET_PATTERNS = ("3", "4", "5", "6", "7", "441", "531", "51", "423", "5551", "633", "744", "53", "71", "97531")
@@ -66,13 +66,6 @@ class Job:
     @property
     def command(self) -> str:
         return "npm run -s cli -- " + " ".join(shlex.quote(a) for a in self.argv)
-
-
-def rel(p: Path) -> str:
-    try:
-        return str(p.resolve().relative_to(REPO_ROOT))
-    except ValueError:
-        return str(p)
 
 
 def plan(a: TargetArgs) -> list[Job]:
@@ -130,8 +123,9 @@ def run_job(job: Job) -> Job:
 
 
 def sustained(result: dict) -> bool:
-    """No drop, and no policy handed over to the reference controller on the way."""
-    return result["drops"] == 0 and not result.get("policyNotices")
+    """The CLI's own rule (sustainedAsAsked, src/control/verdictRun.ts): sustained, and no policy
+    handed over to the reference controller on the way."""
+    return result["verdict"] == "sustained" and not result.get("policyNotices")
 
 
 @dataclass
@@ -208,18 +202,18 @@ def summarise(jobs: dict[str, Job]) -> list[Row]:
                 jobs[key].command,
             )
         )
-    sweep = [k for k in jobs if k.startswith("sweep/")]
-    if sweep:
-        patterns = [r for k in sweep for r in jobs[k].lines if "sweep" not in r]
-        failed = [r["patterns"][0] for r in patterns if r.get("verdict") != "sustained"]
-        n = len(patterns)
+    # Each slice ends with the CLI's summary of it ({"sweep": ...}): its count is the one judged.
+    slices = [last(k)["sweep"] for k in jobs if k.startswith("sweep/")]
+    if slices:
+        n, ok = sum(x["patterns"] for x in slices), sum(x["sustained"] for x in slices)
+        failed = [f["pattern"] for x in slices for f in x["failures"]]
         rows.append(
             Row(
                 "the sweep (max throw 9, period <= 5, 60 s)",
                 f">= {SWEEP_MIN:.0%}",
-                f"{n - len(failed)} of {n} ({(n - len(failed)) / max(n, 1):.2%})"
+                f"{ok} of {n} ({ok / max(n, 1):.2%})"
                 + (f"; not sustained: {' '.join(failed[:12])}{' ...' if len(failed) > 12 else ''}" if failed else ""),
-                (n - len(failed)) / max(n, 1) >= SWEEP_MIN,
+                ok / max(n, 1) >= SWEEP_MIN,
                 jobs["sweep/0"].command.replace("--sweep-offset 0", "--sweep-offset K"),
             )
         )

@@ -33,13 +33,15 @@ def fake_results(drops_7_wind: int = 0, sweep_failures: int = 0) -> dict[str, ta
         elif key.startswith("sweep/"):
             k = int(key.split("/")[1])
             job.lines = [{"patterns": [f"p{k}-{i}"], "verdict": "sustained"} for i in range(36)]
+            failures = []
             if k < sweep_failures:
                 job.lines[0]["verdict"] = "dropped"
-            job.lines.append({"sweep": {}})
+                failures = [{"pattern": f"p{k}-0", "verdict": "dropped", "reason": ""}]
+            job.lines.append({"sweep": {"patterns": 36, "sustained": 36 - len(failures), "failures": failures}})
         elif key == "wind/candidate/7/2":
-            job.lines = [{"drops": drops_7_wind}]
+            job.lines = [{"drops": drops_7_wind, "verdict": "dropped" if drops_7_wind else "sustained"}]
         else:
-            job.lines = [{"drops": 0}]
+            job.lines = [{"drops": 0, "verdict": "sustained"}]
     return jobs
 
 
@@ -89,6 +91,10 @@ def test_the_cli_prints_what_the_table_reads():
     assert grid["withinReach"] == 1 and grid["sustainedWithinReach"] == 1
     patterns = [r for r in out["sweep/0"].lines if "sweep" not in r]
     assert patterns and all(r["verdict"] == "sustained" and r["patterns"] for r in patterns)
+    summary = out["sweep/0"].lines[-1]["sweep"]
+    assert summary["patterns"] == len(patterns) == summary["sustained"] and summary["failures"] == []
+    for k in ("pattern/3", "each15"):
+        assert targets.sustained(out[k].lines[-1]), k
 
 
 def test_a_pair_that_cannot_be_used_is_an_error_not_a_drop(tmp_path: Path):
@@ -106,6 +112,7 @@ def test_a_pair_that_cannot_be_used_is_an_error_not_a_drop(tmp_path: Path):
 
 
 def test_a_policy_handed_to_the_reference_is_not_sustained():
-    assert targets.sustained({"drops": 0, "policyNotices": []})
-    assert not targets.sustained({"drops": 0, "policyNotices": ["the throw policy was replaced"]})
-    assert not targets.sustained({"drops": 2})
+    assert targets.sustained({"drops": 0, "verdict": "sustained", "policyNotices": []})
+    replaced = {"drops": 0, "verdict": "sustained", "policyNotices": ["the throw policy was replaced"]}
+    assert not targets.sustained(replaced)
+    assert not targets.sustained({"drops": 2, "verdict": "dropped"})
