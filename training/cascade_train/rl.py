@@ -17,6 +17,7 @@ import csv
 import json
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -46,6 +47,10 @@ class RLSettings:
     """TD3 (clipped double Q, delayed actor, target smoothing) or DDPG (as in the thesis)"""
     seed: int = 0
     """seeds torch, numpy and the training envs (env i gets seed + i)"""
+    weights_seed: int | None = None
+    """seeds torch apart from --seed when the networks are built (their initial weights, and
+    TD3's target noise after them); numpy (exploration, replay sampling) and the envs keep --seed.
+    None: --seed. Tells the weights' share of a seed's luck from the rest's"""
     steps: int = 300_000
     """the budget: env transitions (all envs together); with a seed, a run is deterministic"""
     minutes: float = 45.0
@@ -87,6 +92,12 @@ class RLSettings:
     """reward weights replacing the recipe's (names as in src/env/rewards.ts)"""
     task_config: str = "{}"
     """JSON object merged over the env's task distribution (src/env/tasks.ts)"""
+    later_task_config: str = ""
+    """JSON object merged over --task-config for the training episodes from --later-from-steps on
+    (a curriculum; "": off). The first steps, which decide a run, stay those of --task-config;
+    validation keeps --task-config throughout, so the curve compares with a run without it"""
+    later_from_steps: int = 0
+    """env steps after which the training envs draw --later-task-config's episodes"""
     actor_average: float = 0.999
     """decay per vectorised step of an average of the actor's weights that is validated beside
     the actor (0: off; 0.999 averages over about 1000 vectorised steps, 4000 updates)"""
@@ -163,18 +174,26 @@ RECIPES: dict[str, RLSettings] = {
 }
 
 
-def env_config(s: RLSettings) -> dict[str, Any]:
-    """The config every env of the run gets: the recipe's rewards with the overrides, the task."""
+def json_object(text: str, flag: str) -> dict[str, Any]:
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{flag} is not valid JSON: {err}") from None
+    if not isinstance(value, dict):
+        raise ValueError(f"{flag} must be a JSON object")
+    return value
+
+
+def env_config(s: RLSettings, later: bool = False) -> dict[str, Any]:
+    """The config every env of the run gets: the recipe's rewards with the overrides, the task
+    (`later`: the task of the training envs after --later-from-steps)."""
     config: dict[str, Any] = {}
     rewards = {**RECIPE_REWARDS[s.task], **s.rewards}
     if rewards:
         config["rewards"] = rewards
-    try:
-        task = json.loads(s.task_config)
-    except json.JSONDecodeError as err:
-        raise ValueError(f"--task-config is not valid JSON: {err}") from None
-    if not isinstance(task, dict):
-        raise ValueError("--task-config must be a JSON object")
+    task = json_object(s.task_config, "--task-config")
+    if later:
+        task = {**task, **json_object(s.later_task_config, "--later-task-config")}
     if task:
         config["task"] = task
     return config
@@ -234,6 +253,27 @@ def make_noise(s: RLSettings, action_dim: int) -> ScheduledNoise:
     )
 
 
+@contextmanager
+def torch_seeded_apart(weights_seed: int | None):
+    """While the model is built, SB3's seeding (python, numpy, torch from the model's seed) seeds
+    torch with `weights_seed` instead (None: as SB3 does)."""
+    if weights_seed is None:
+        yield
+        return
+    import stable_baselines3.common.base_class as base
+
+    def seed_all_but_torch(seed: int, using_cuda: bool = False) -> None:
+        set_random_seed(seed, using_cuda)
+        th.manual_seed(weights_seed)
+
+    saved = base.set_random_seed
+    base.set_random_seed = seed_all_but_torch
+    try:
+        yield
+    finally:
+        base.set_random_seed = saved
+
+
 def make_model(s: RLSettings, env):
     from .algorithms import ALGORITHMS, FEATURES
 
@@ -260,7 +300,8 @@ def make_model(s: RLSettings, env):
         kwargs.update(
             policy_delay=s.policy_delay, target_policy_noise=s.target_noise, target_noise_clip=s.target_noise_clip
         )
-    model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
+    with torch_seeded_apart(s.weights_seed):
+        model = ALGORITHMS[s.algo]("MlpPolicy", env, **kwargs)
     model.actor_lr, model.critic_lr = float(s.actor_lr), float(s.critic_lr)
     model.lr_final = float(s.lr_final)
     return model
@@ -302,6 +343,9 @@ class Monitor(BaseCallback):
         # decay -> the average of the actor's weights (None before the first update)
         self.emas: dict[float, dict | None] = {d: None for d in (s.actor_average, *s.more_averages) if d > 0}
         self.episodes = 0
+        # The training envs' config after --later-from-steps (None: no switch, or done).
+        self.later_config = env_config(s, later=True) if s.later_task_config else None
+        self.switched_at: int | None = None
         self.curve = run_dir / "curve.csv"
         self.bar = tqdm(unit="step", disable=not s.progress, dynamic_ncols=True, total=None)
 
@@ -365,6 +409,22 @@ class Monitor(BaseCallback):
                     if v.dtype.is_floating_point:
                         ema[k].mul_(d).add_(v, alpha=1 - d)
 
+    def switch_tasks(self) -> None:
+        """From now on the training envs draw --later-task-config's episodes. The episodes in
+        progress end here as cut off (truncated: the critic bootstraps from where they stopped, and
+        no n-step return reaches across into the new episodes)."""
+        dones, infos, new_obs = self.locals["dones"], self.locals["infos"], self.locals["new_obs"]
+        for i in np.flatnonzero(~dones):
+            infos[i]["terminal_observation"] = new_obs[i].copy()
+            infos[i]["TimeLimit.truncated"] = True
+        dones[:] = True
+        # Fresh env seeds, apart from the first episodes' (seed + i).
+        self.training_env.reopen(self.later_config, seed=self.s.seed + self.num_timesteps)
+        new_obs[:] = self.training_env.reset()
+        self.switched_at = int(self.num_timesteps)
+        self.later_config = None
+        self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] training tasks: --later-task-config")
+
     def _on_training_start(self) -> None:
         self.started = time.monotonic()
         self.validate()  # the untrained actor: where the curve starts
@@ -373,6 +433,8 @@ class Monitor(BaseCallback):
     def _on_step(self) -> bool:
         self.episodes += int(np.sum(self.locals["dones"]))
         self.bar.update(self.training_env.num_envs)
+        if self.later_config is not None and self.num_timesteps >= self.s.later_from_steps:
+            self.switch_tasks()
         self.update_average()
         if self.num_timesteps - self.last_eval >= self.s.eval_every:
             self.validate()
@@ -398,6 +460,11 @@ def train(s: RLSettings) -> dict:
     th.set_num_threads(1)  # 2 cores shared by the learner and the env servers
     set_random_seed(s.seed)
     config = env_config(s)
+    if s.later_task_config:
+        from .env_server import EnvServer
+
+        # Refused now rather than when the switch comes, minutes into the run.
+        EnvServer(s.task, 1, config=env_config(s, later=True), refuse_reference=True).close()
     env = EnvServerVecEnv(s.task, s.num_envs, seed=s.seed, config=config, refuse_reference=True)
     validator = Validator(s, config)
     try:
@@ -408,7 +475,7 @@ def train(s: RLSettings) -> dict:
         except KeyboardInterrupt:
             print("\ninterrupted: exporting the best actor so far", flush=True)
         wall = monitor.wall()
-        reference_queries = env.server.reference_queries + validator.server.reference_queries
+        reference_queries = env.reference_queries + validator.server.reference_queries
         assert monitor.best_state is not None
         model.actor.load_state_dict(monitor.best_state)
         meta = {
@@ -423,6 +490,11 @@ def train(s: RLSettings) -> dict:
             "cutShortByMinutes": monitor.cut_short,
             "hyperparameters": json.loads(json.dumps(asdict(s), default=str)),
             "trainingEnvConfig": config,
+            **(
+                {"laterTrainingEnvConfig": env_config(s, later=True), "laterFromSteps": monitor.switched_at}
+                if s.later_task_config
+                else {}
+            ),
             "validation": monitor.best,
             "machine": machine_description(),
             "reproduce": reproduce_command(s),

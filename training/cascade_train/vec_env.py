@@ -28,6 +28,9 @@ class EnvServerVecEnv(VecEnv):
         config: dict | None = None,
         refuse_reference: bool = False,
     ):
+        self.refuse_reference = refuse_reference
+        # Reference answers of servers this env has replaced (reopen); see `reference_queries`.
+        self._replaced_reference_queries = 0
         self.server = EnvServer(env, num_envs, seed=seed, config=config, refuse_reference=refuse_reference)
         try:
             self.spec_entry = resolve_entry(env, self.server.spec["envSpec"])
@@ -63,6 +66,23 @@ class EnvServerVecEnv(VecEnv):
 
     def close(self) -> None:
         self.server.close()
+
+    @property
+    def reference_queries(self) -> int:
+        """Reference-action answers received over this env's life, replaced servers included."""
+        return self._replaced_reference_queries + self.server.reference_queries
+
+    def reopen(self, config: dict, seed: int) -> None:
+        """Replaces the env server by one of the same env with `config`; the next reset() starts
+        every env afresh, env i with seed `seed + i`. Episodes in progress are dropped: the caller
+        says how the learner should see them end."""
+        new = EnvServer(
+            self.server.env_name, self.num_envs, seed=seed, config=config, refuse_reference=self.refuse_reference
+        )
+        self._replaced_reference_queries += self.server.reference_queries
+        self.server.close()
+        self.server = new
+        self.seed(seed)
 
     def _indices(self, indices: VecEnvIndices) -> list[int]:
         if indices is None:

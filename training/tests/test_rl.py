@@ -136,3 +136,85 @@ def test_same_seed_same_policy_bit_for_bit(tmp_path):
         runs.append(s.run_dir)
     a, b = ((r / "export" / "test-reach.onnx").read_bytes() for r in runs)
     assert a == b
+
+
+class RecordingEnv:
+    """Stands in for the training VecEnv: records reopen() and resets to a known observation."""
+
+    def __init__(self, num_envs: int, obs_size: int):
+        self.shape = (num_envs, obs_size)
+        self.reopened: list[tuple[dict, int]] = []
+
+    def reopen(self, config: dict, seed: int) -> None:
+        self.reopened.append((config, seed))
+
+    def reset(self) -> np.ndarray:
+        return np.full(self.shape, 7.0, np.float32)
+
+    def get_env(self):  # as the model's: the callback reaches its env through it
+        return self
+
+
+def test_later_task_config_cuts_the_running_episodes_and_starts_fresh_ones(tmp_path):
+    s = tiny_run(tmp_path, task="throw", later_task_config='{"throwWindProbability": 0.3}', later_from_steps=32)
+    monitor = rl.Monitor(s, None, tmp_path)
+    env = monitor.model = RecordingEnv(3, 17)
+    monitor.num_timesteps = 32
+    dones = np.array([False, True, False])
+    new_obs = np.arange(51, dtype=np.float32).reshape(3, 17)
+    ended = {"terminal_observation": np.zeros(17, np.float32), "TimeLimit.truncated": False}
+    infos = [{}, dict(ended), {}]
+    monitor.locals = {"dones": dones, "infos": infos, "new_obs": new_obs}
+    cut = new_obs.copy()
+    monitor.switch_tasks()
+    # Episodes in progress end as cut off, bootstrapped from where they were; one that ended
+    # by itself at this step keeps its own end.
+    assert dones.all()
+    for i in (0, 2):
+        assert infos[i]["TimeLimit.truncated"] is True
+        assert np.array_equal(infos[i]["terminal_observation"], cut[i])
+    assert infos[1] == ended
+    # The next transitions start from the new server's episodes, with seeds apart from the first.
+    assert np.all(new_obs == 7.0)
+    [(config, seed)] = env.reopened
+    assert config["task"] == {"throwWindProbability": 0.3} and config["rewards"] == rl.RECIPE_REWARDS["throw"]
+    assert seed == s.seed + 32 and monitor.switched_at == 32
+    assert monitor.later_config is None  # once
+
+
+def test_later_task_config_switches_once_and_is_recorded(tmp_path):
+    s = tiny_run(
+        tmp_path / "r", steps=1_200, eval_every=600, eval_episodes=8, later_task_config="{}", later_from_steps=400
+    )
+    rl.train(s)
+    meta = json.loads((s.run_dir / "export" / "test-reach.json").read_text())
+    assert meta["laterFromSteps"] == 400 and meta["referenceQueries"] == 0
+    assert "--later-from-steps 400" in meta["reproduce"]
+    with pytest.raises(ValueError, match="--later-task-config must be a JSON object"):
+        rl.env_config(rl.replace(s, later_task_config="[1]"), later=True)
+
+
+def test_weights_seed_builds_the_networks_of_that_seed_and_leaves_the_rest(tmp_path):
+    from cascade_train.vec_env import EnvServerVecEnv
+
+    def built(**settings):
+        s = tiny_run(tmp_path, **settings)
+        env = EnvServerVecEnv("test-reach", s.num_envs, seed=s.seed, refuse_reference=True)
+        try:
+            model = rl.make_model(s, env)
+            return model.actor.state_dict(), np.random.random(), env._seeds
+        finally:
+            env.close()
+
+    w0, _, _ = built(seed=0)
+    w1, draw1, seeds1 = built(seed=1)
+    mixed, draw_mixed, seeds_mixed = built(seed=1, weights_seed=0)
+    assert all(th_equal(mixed[k], w0[k]) for k in w0)
+    assert not all(th_equal(mixed[k], w1[k]) for k in w1)
+    # numpy (exploration noise, replay sampling) and the envs keep --seed.
+    assert draw_mixed == draw1 and seeds_mixed == seeds1
+    assert rl.parse(rl.reproduce_args(rl.replace(rl.RECIPES["throw"], weights_seed=0))).weights_seed == 0
+
+
+def th_equal(a, b) -> bool:
+    return bool((a == b).all())
