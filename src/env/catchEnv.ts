@@ -41,6 +41,9 @@
  * catch-v3: new weight `handover` (−w·d/(1 + d) on a catch, d the arm's distance from the throw
  *   env's start distribution: src/env/handover.ts; default 0) and info `handoverDistance`,
  *   `handoverCost` (d / (1 + d)).
+ *   Later, same episodes and default reward: task field `ownThrowWindMps2` (0 by default: no
+ *   draw): the hand's own throw before the episode aims into a wind within that range, so the
+ *   palm starts with the sideways velocity a throw into the wind leaves it.
  */
 import type { JugglerDef } from '../sim/def';
 import { defaultJugglerDef } from '../sim/def';

@@ -83,6 +83,13 @@ export interface TaskDistribution {
    * Release-time noise needs no draw here: it moves the whole flight, as `leadTimeS` does.
    */
   releaseNoiseScale: number;
+  /**
+   * Catch env: the hand's own throw just before the episode (whose release velocity the palm still
+   * carries) aims into a wind drawn within ± this, m/s², as the director aims its throws into the
+   * wind it feels; a 3 into a 10 m/s² wind leaves the palm moving 2.5 m/s more sideways. 0, the
+   * default: no draw, aimed as without wind (the episodes stay).
+   */
+  ownThrowWindMps2: number;
 }
 
 /** A ballistic velocity with a release-noise draw on it. */
@@ -129,6 +136,7 @@ export function defaultTaskDistribution(): TaskDistribution {
     throwStartSpreadProbability: 1,
     maxThrowSpeedMps: 0,
     releaseNoiseScale: 0,
+    ownThrowWindMps2: 0,
   };
 }
 
@@ -189,6 +197,8 @@ export function validateTaskDistribution(t: TaskDistribution): string[] {
   probability('throwStartSpreadProbability', t.throwStartSpreadProbability);
   if (!(t.maxThrowSpeedMps >= 0))
     out.push(`task.maxThrowSpeedMps must be >= 0 (0: no cap), got ${t.maxThrowSpeedMps}`);
+  if (!(t.ownThrowWindMps2 >= 0))
+    out.push(`task.ownThrowWindMps2 must be >= 0 (0: none), got ${t.ownThrowWindMps2}`);
   if (!(t.releaseNoiseScale >= 0 && t.releaseNoiseScale <= MAX_NOISE_SCALE))
     out.push(
       `task.releaseNoiseScale must be from 0 to ${MAX_NOISE_SCALE}, got ${t.releaseNoiseScale}`,
@@ -339,6 +349,9 @@ export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
   const own = sampleRhythm(rng, t, def.gravityMps2);
   const ownDest = armPointInWorld(def, own.value % 2 === 1 ? 1 : 0, def.catchPoint);
   const ownRelease = armPointInWorld(def, 0, def.throwPoint);
+  // Drawn only when enabled, so that the default distribution's episodes stay as they were.
+  const ownWind =
+    t.ownThrowWindMps2 > 0 ? uniform(rng, -t.ownThrowWindMps2, t.ownThrowWindMps2) : 0;
   const vOwn = ballisticVelocity(
     ownRelease.x,
     ownRelease.y,
@@ -346,6 +359,7 @@ export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
     ownDest.y,
     own.airTimeS,
     def.gravityMps2,
+    ownWind,
   );
   const keep = uniform(rng, 0.2, 1);
   // World x of the right arm is already its arm frame's x (medial = +x).

@@ -15,7 +15,7 @@ import { ballisticVelocity } from '../../src/sim/ballistics';
 import { descendingCrossing } from '../../src/env/intercept';
 import { mulberry32 } from '../../src/sim/random';
 import { defaultJugglerDef } from '../../src/sim';
-import { armLengths, palmPosition } from '../../src/sim/kinematics';
+import { armLengths, palmJacobian, palmPosition } from '../../src/sim/kinematics';
 import { NEUTRAL_HAND_ANGLE_RAD } from '../../src/sim/pose';
 
 const def = defaultJugglerDef();
@@ -250,5 +250,37 @@ describe('the longest time a throw episode starts with', () => {
     expect(Math.max(...left)).toBeLessThanOrEqual(longest + 1e-9);
     const atCorner = draw(corner as Partial, 200).map((th) => th.timeLeftS);
     expect(Math.max(...atCorner)).toBeCloseTo(longest, 9);
+  });
+});
+
+describe('the catch env’s own throw aimed into a wind (ownThrowWindMps2)', () => {
+  /** The palm's sideways speed (arm frame) at the start of n catch episodes of 3s. */
+  function palmVx(ownThrowWindMps2: number, n: number): number[] {
+    const t = resolveTaskDistribution({ values: [3], ownThrowWindMps2 });
+    const rng = mulberry32(17);
+    const len = armLengths(def);
+    const jac = new Float64Array(6);
+    return Array.from({ length: n }, () => {
+      const { arm } = sampleCatchTask(rng, def, t);
+      palmJacobian(len, arm.anglesRad, jac);
+      const qd = arm.speedsRadPerS;
+      return jac[0] * qd[0] + jac[1] * qd[1] + jac[2] * qd[2];
+    });
+  }
+  const spread = (v: number[]) => Math.max(...v) - Math.min(...v);
+
+  it('leaves the palm moving sideways as a throw into a 10 m/s² wind would, only when asked', () => {
+    // Without: the own throw’s sideways velocity (a fraction of it kept) ± 0.5 m/s, 1.7 m/s in all. A 3 (air
+    // time ~0.5 s) into ±10 m/s² wants ±2.5 m/s more sideways at release.
+    const calm = palmVx(0, 400);
+    const windy = palmVx(10, 400);
+    expect(spread(calm)).toBeLessThan(1.8);
+    expect(spread(windy)).toBeGreaterThan(spread(calm) + 2);
+  });
+
+  it('refuses a negative range', () => {
+    expect(validateTaskDistribution(resolveTaskDistribution({ ownThrowWindMps2: -1 }))).toContain(
+      'task.ownThrowWindMps2 must be >= 0 (0: none), got -1',
+    );
   });
 });
