@@ -145,11 +145,15 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
 APP_TEMPO: dict[str, Any] = {"handPeriodS": [0.3, 1.0], "dwellRatio": [0.3, 0.9], "maxThrowSpeedMps": 14.1}
 
 RECIPES: dict[str, RLSettings] = {
-    # The catch learns the wind of the app's range (±3 m/s², more often than the env's default), and
-    # the longer wait for a ball at the app's slow tempos (up to 0.75 s from its own throw).
+    # The catch learns the wind of the app's range (±3 m/s², more often than the env's default), the
+    # longer wait for a ball at the app's slow tempos (up to 0.75 s from its own throw), and a palm
+    # still moving sideways from its own throw into a wind of up to ±5 m/s² (the throw aims into the
+    # wind; without it the hand that had just thrown missed the next ball, docs/RESULTS.md).
     "catch": RLSettings(
         task="catch",
-        task_config=json.dumps({"maxWindMps2": 3, "windProbability": 0.6, "leadTimeS": [0.12, 0.75], **APP_TEMPO}),
+        task_config=json.dumps(
+            {"maxWindMps2": 3, "windProbability": 0.6, "leadTimeS": [0.12, 0.75], **APP_TEMPO, "ownThrowWindMps2": 5}
+        ),
     ),
     # The throw: the env's own tasks (no wind, the env's tempo and starts). Tried on top of it and
     # measured worse on the default tasks and in the juggle (docs/RESULTS.md, "Reinforcement
@@ -161,8 +165,14 @@ RECIPES: dict[str, RLSettings] = {
     # throws trained on the high values alone are no more precise at them. Slower target
     # networks (--tau 0.002) gave seed 0 better wind and tempo but a worse sweep, and seeds 1-2 no
     # better than the recipe's: the seed, not tau, decides a run within its first 100k steps.
+    # So the wind-aimed throws (20 %, within ±2.5 m/s²: the 7s of a 2 m/s² wind) come after the
+    # first 200k steps, which stay those of the env's own tasks: DDPG seed 0 keeps its start
+    # (aimed error 0.0123, against 0.025 with the same tasks from the first step).
     "throw": RLSettings(
         task="throw",
+        algo="ddpg",
+        later_task_config=json.dumps({"throwWindProbability": 0.2, "maxWindMps2": 2.5}),
+        later_from_steps=200_000,
         steps=1_000_000,
         noise="per-env",
         noise_start=0.005,
