@@ -32,7 +32,7 @@ from tqdm import tqdm
 
 from .outcomes import validation_metrics
 from .paths import RUNS_DIR
-from .settings import command_line, to_argv
+from .settings import command_line, json_object, to_argv
 
 Task = Literal["catch", "throw", "test-reach"]
 
@@ -182,16 +182,6 @@ RECIPES: dict[str, RLSettings] = {
     ),
     "test-reach": RLSettings(task="test-reach", steps=12_000, learning_starts=200, eval_every=2_000, eval_episodes=16),
 }
-
-
-def json_object(text: str, flag: str) -> dict[str, Any]:
-    try:
-        value = json.loads(text)
-    except json.JSONDecodeError as err:
-        raise ValueError(f"{flag} is not valid JSON: {err}") from None
-    if not isinstance(value, dict):
-        raise ValueError(f"{flag} must be a JSON object")
-    return value
 
 
 def env_config(s: RLSettings, later: bool = False) -> dict[str, Any]:
@@ -470,11 +460,12 @@ def train(s: RLSettings) -> dict:
     th.set_num_threads(1)  # 2 cores shared by the learner and the env servers
     set_random_seed(s.seed)
     config = env_config(s)
-    if s.later_task_config:
+    later = env_config(s, later=True) if s.later_task_config else None
+    if later is not None:
         from .env_server import EnvServer
 
         # Refused now rather than when the switch comes, minutes into the run.
-        EnvServer(s.task, 1, config=env_config(s, later=True), refuse_reference=True).close()
+        EnvServer(s.task, 1, config=later, refuse_reference=True).close()
     env = EnvServerVecEnv(s.task, s.num_envs, seed=s.seed, config=config, refuse_reference=True)
     validator = Validator(s, config)
     try:
@@ -500,11 +491,7 @@ def train(s: RLSettings) -> dict:
             "cutShortByMinutes": monitor.cut_short,
             "hyperparameters": json.loads(json.dumps(asdict(s), default=str)),
             "trainingEnvConfig": config,
-            **(
-                {"laterTrainingEnvConfig": env_config(s, later=True), "laterFromSteps": monitor.switched_at}
-                if s.later_task_config
-                else {}
-            ),
+            **({"laterTrainingEnvConfig": later, "laterFromSteps": monitor.switched_at} if later is not None else {}),
             "validation": monitor.best,
             "machine": machine_description(),
             "reproduce": reproduce_command(s),

@@ -8,6 +8,7 @@ A field may carry its flag name with `Annotated[T, tyro.conf.arg(name=...)]` (e.
 
 from __future__ import annotations
 
+import json
 import shlex
 from dataclasses import fields
 from pathlib import Path
@@ -62,3 +63,14 @@ def to_argv(obj: Any, base: Any, positional: tuple[str, ...] = (), ignore: tuple
 def command_line(prefix: str, argv: list[str]) -> str:
     """`prefix` followed by the arguments, each quoted for a POSIX shell where it needs it."""
     return prefix + (" " + shlex.join(argv) if argv else "")
+
+
+def json_object(text: str, flag: str) -> dict[str, Any]:
+    """A JSON object given on the command line as `flag`; ValueError with one line otherwise."""
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{flag} is not valid JSON: {err}") from None
+    if not isinstance(value, dict):
+        raise ValueError(f"{flag} must be a JSON object")
+    return value

@@ -3,7 +3,6 @@ from it, the run saves it, and export.reproduce_command turns it back into the c
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
@@ -11,6 +10,7 @@ from typing import Annotated, Literal
 import tyro
 
 from .paths import RUNS_DIR
+from .settings import json_object
 
 # TrainArgs fields that override config.py's hyperparameters when given.
 HP_OVERRIDE_FIELDS = (
@@ -106,13 +106,7 @@ class TrainArgs:
 
     @property
     def env_config(self) -> dict:
-        try:
-            config = json.loads(self.config)
-        except json.JSONDecodeError as err:
-            raise ValueError(f"--config is not valid JSON: {err}") from None
-        if not isinstance(config, dict):
-            raise ValueError("--config must be a JSON object")
-        return config
+        return json_object(self.config, "--config")
 
     def check(self) -> None:
         """Raises ValueError with a one-line message for settings no run can use."""

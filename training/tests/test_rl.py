@@ -9,6 +9,7 @@ import shlex
 
 import numpy as np
 import pytest
+import torch
 
 from cascade_train import rl
 from cascade_train.env_server import EnvServer, EnvServerError
@@ -209,12 +210,8 @@ def test_weights_seed_builds_the_networks_of_that_seed_and_leaves_the_rest(tmp_p
     w0, _, _ = built(seed=0)
     w1, draw1, seeds1 = built(seed=1)
     mixed, draw_mixed, seeds_mixed = built(seed=1, weights_seed=0)
-    assert all(th_equal(mixed[k], w0[k]) for k in w0)
-    assert not all(th_equal(mixed[k], w1[k]) for k in w1)
+    assert all(torch.equal(mixed[k], w0[k]) for k in w0)
+    assert not all(torch.equal(mixed[k], w1[k]) for k in w1)
     # numpy (exploration noise, replay sampling) and the envs keep --seed.
     assert draw_mixed == draw1 and seeds_mixed == seeds1
     assert rl.parse(rl.reproduce_args(rl.replace(rl.RECIPES["throw"], weights_seed=0))).weights_seed == 0
-
-
-def th_equal(a, b) -> bool:
-    return bool((a == b).all())
