@@ -4,6 +4,9 @@
 //   npx tsx scripts/margin-table.ts [--policies DIR] [--json] [PATTERN ...]
 import { spawnSync } from 'node:child_process';
 import { throwValueChar } from '../src/siteswap/index';
+import type { FeasibilityReport } from '../src/control/feasibilityReport';
+
+type Margin = NonNullable<FeasibilityReport['margin']>;
 
 /** 3 to 9 balls, cascades beside showers and sync patterns: the table's patterns, in its order. */
 const TABLE_PATTERNS = [
@@ -15,20 +18,6 @@ const TABLE_PATTERNS = [
   '8', '97', '(8,8)',
   '9', 'b7', '(a,8)',
 ]; // prettier-ignore
-
-interface Failure {
-  scale: number;
-  seed: number;
-  timeS: number;
-  cause: string;
-  throwValue: number;
-}
-interface Margin {
-  scale: number;
-  upper: number | null;
-  dropsWithoutNoise: boolean;
-  failure: Failure | null;
-}
 
 const USAGE = 'usage: npx tsx scripts/margin-table.ts [--policies DIR] [--json] [PATTERN ...]';
 
@@ -50,21 +39,19 @@ function parse(argv: string[]): { policies: string; json: boolean; patterns: str
 
 const x = (s: number) => `${s.toFixed(2)}`;
 
-/** One Markdown row: pattern, balls, margin, bracket, first failure beyond it. */
+/** One Markdown row: pattern, balls, margin (its compact form, as the page shows it), bracket,
+ * first failure beyond it. */
 function row(pattern: string, balls: number, m: Margin): string {
   const f = m.failure;
-  const figure = m.dropsWithoutNoise
-    ? 'drops'
-    : m.scale === 0
-      ? `< ${(m.upper ?? 0).toFixed(2)}×`
-      : `${m.scale.toPrecision(2)}×`;
   const bracket = m.dropsWithoutNoise
     ? 'drops at 0'
     : `${x(m.scale)}–${m.upper === null ? '…' : x(m.upper)}`;
+  const what =
+    f && (f.throwValue === null ? f.cause : `${throwValueChar(f.throwValue)}, ${f.cause}`);
   const first = f
-    ? `${throwValueChar(f.throwValue)}, ${f.cause} (seed ${f.seed}, ${f.timeS.toFixed(1)} s at ${x(f.scale)}×)`
+    ? `${what} (seed ${f.seed}, ${f.timeS.toFixed(1)} s at ${x(f.scale)}×)`
     : 'none up to the largest scale tried';
-  return `| \`${pattern}\` | ${balls} | **${figure}** | ${bracket} | ${first} |`;
+  return `| \`${pattern}\` | ${balls} | **${m.short}** | ${bracket} | ${first} |`;
 }
 
 function main(): void {
@@ -80,7 +67,7 @@ function main(): void {
       ['tsx', 'src/cli/main.ts', 'feasibility', p, '--no-map', '--json', '--policies', policies],
       { encoding: 'utf8' },
     );
-    let report: { balls?: number; margin?: Margin; reasons?: string[] } = {};
+    let report: Partial<FeasibilityReport> = {};
     try {
       report = JSON.parse(r.stdout) as typeof report;
     } catch {
