@@ -96,8 +96,17 @@ class RLSettings:
     """JSON object merged over --task-config for the training episodes from --later-from-steps on
     (a curriculum; "": off). The first steps, which decide a run, stay those of --task-config;
     validation keeps --task-config throughout, so the curve compares with a run without it"""
+    later_rewards: dict[str, float] = field(default_factory=dict)
+    """reward weights merged over --rewards for the training episodes from --later-from-steps on
+    (with or without --later-task-config; validation's figures use no reward weight)"""
     later_from_steps: int = 0
     """env steps after which the training envs draw --later-task-config's episodes"""
+
+    @property
+    def has_later(self) -> bool:
+        """Whether the training envs switch at --later-from-steps."""
+        return bool(self.later_task_config or self.later_rewards)
+
     actor_average: float = 0.999
     """decay per vectorised step of an average of the actor's weights that is validated beside
     the actor (0: off; 0.999 averages over about 1000 vectorised steps, 4000 updates)"""
@@ -188,11 +197,11 @@ def env_config(s: RLSettings, later: bool = False) -> dict[str, Any]:
     """The config every env of the run gets: the recipe's rewards with the overrides, the task
     (`later`: the task of the training envs after --later-from-steps)."""
     config: dict[str, Any] = {}
-    rewards = {**RECIPE_REWARDS[s.task], **s.rewards}
+    rewards = {**RECIPE_REWARDS[s.task], **s.rewards, **(s.later_rewards if later else {})}
     if rewards:
         config["rewards"] = rewards
     task = json_object(s.task_config, "--task-config")
-    if later:
+    if later and s.later_task_config:
         task = {**task, **json_object(s.later_task_config, "--later-task-config")}
     if task:
         config["task"] = task
@@ -344,7 +353,7 @@ class Monitor(BaseCallback):
         self.emas: dict[float, dict | None] = {d: None for d in (s.actor_average, *s.more_averages) if d > 0}
         self.episodes = 0
         # The training envs' config after --later-from-steps (None: no switch, or done).
-        self.later_config = env_config(s, later=True) if s.later_task_config else None
+        self.later_config = env_config(s, later=True) if s.has_later else None
         self.switched_at: int | None = None
         self.curve = run_dir / "curve.csv"
         self.bar = tqdm(unit="step", disable=not s.progress, dynamic_ncols=True, total=None)
@@ -410,7 +419,8 @@ class Monitor(BaseCallback):
                         ema[k].mul_(d).add_(v, alpha=1 - d)
 
     def switch_tasks(self) -> None:
-        """From now on the training envs draw --later-task-config's episodes. The episodes in
+        """From now on the training envs draw --later-task-config's episodes, rewarded with
+        --later-rewards' weights. The episodes in
         progress end here as cut off (truncated: the critic bootstraps from where they stopped, and
         no n-step return reaches across into the new episodes)."""
         dones, infos, new_obs = self.locals["dones"], self.locals["infos"], self.locals["new_obs"]
@@ -423,7 +433,7 @@ class Monitor(BaseCallback):
         new_obs[:] = self.training_env.reset()
         self.switched_at = int(self.num_timesteps)
         self.later_config = None
-        self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] training tasks: --later-task-config")
+        self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] training envs: the later tasks and rewards")
 
     def _on_training_start(self) -> None:
         self.started = time.monotonic()
@@ -460,7 +470,7 @@ def train(s: RLSettings) -> dict:
     th.set_num_threads(1)  # 2 cores shared by the learner and the env servers
     set_random_seed(s.seed)
     config = env_config(s)
-    later = env_config(s, later=True) if s.later_task_config else None
+    later = env_config(s, later=True) if s.has_later else None
     if later is not None:
         from .env_server import EnvServer
 

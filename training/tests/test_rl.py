@@ -215,3 +215,13 @@ def test_weights_seed_builds_the_networks_of_that_seed_and_leaves_the_rest(tmp_p
     # numpy (exploration noise, replay sampling) and the envs keep --seed.
     assert draw_mixed == draw1 and seeds_mixed == seeds1
     assert rl.parse(rl.reproduce_args(rl.replace(rl.RECIPES["throw"], weights_seed=0))).weights_seed == 0
+
+
+def test_later_rewards_change_the_later_training_envs_only():
+    s = rl.parse(["catch", "--later-rewards", "handover", "1.0", "--later-from-steps", "100000"])
+    assert s.has_later and not rl.parse(["catch"]).has_later
+    first, later = rl.env_config(s), rl.env_config(s, later=True)
+    assert first["rewards"]["handover"] == rl.RECIPE_REWARDS["catch"]["handover"]
+    assert later["rewards"] == {**rl.RECIPE_REWARDS["catch"], "handover": 1.0}
+    assert later["task"] == first["task"]  # no later task given: the tasks stay
+    assert "--later-rewards handover 1.0" in rl.reproduce_command(s)
