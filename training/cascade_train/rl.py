@@ -96,9 +96,10 @@ class RLSettings:
     """JSON object merged over --task-config for the training episodes from --later-from-steps on
     (a curriculum; "": off). The first steps, which decide a run, stay those of --task-config;
     validation keeps --task-config throughout, so the curve compares with a run without it"""
-    later_rewards: dict[str, float] = field(default_factory=dict)
-    """reward weights merged over --rewards for the training episodes from --later-from-steps on
-    (with or without --later-task-config; validation's figures use no reward weight)"""
+    later_rewards: str = ""
+    """JSON object of reward weights merged over --rewards for the training episodes from
+    --later-from-steps on (with or without --later-task-config; "": none; validation's figures
+    use no reward weight)"""
     later_from_steps: int = 0
     """env steps after which the training envs draw --later-task-config's episodes"""
 
@@ -158,11 +159,19 @@ RECIPES: dict[str, RLSettings] = {
     # longer wait for a ball at the app's slow tempos (up to 0.75 s from its own throw), and a palm
     # still moving sideways from its own throw into a wind of up to ±5 m/s² (the throw aims into the
     # wind; without it the hand that had just thrown missed the next ball, docs/RESULTS.md).
+    # From step 100 000 on (the first steps, which decide a run, stay those of the catch trained
+    # without noise) its incoming balls carry the juggler's human release noise, are aimed fully
+    # into their wind as the juggler's throws are, wind blows in 80 % of the episodes, and the
+    # handover weighs 0.75: with the noise alone the catch either missed balls in wind or left the
+    # 9 after a 1 too little time (docs/RESULTS.md, "Catches trained for the human noise").
     "catch": RLSettings(
         task="catch",
         task_config=json.dumps(
             {"maxWindMps2": 3, "windProbability": 0.6, "leadTimeS": [0.12, 0.75], **APP_TEMPO, "ownThrowWindMps2": 5}
         ),
+        later_task_config=json.dumps({"releaseNoiseScale": 1, "windCompensation": [1, 1], "windProbability": 0.8}),
+        later_rewards=json.dumps({"handover": 0.75}),
+        later_from_steps=100_000,
     ),
     # The throw: the env's own tasks (no wind, the env's tempo and starts). Tried on top of it and
     # measured worse on the default tasks and in the juggle (docs/RESULTS.md, "Reinforcement
@@ -197,7 +206,9 @@ def env_config(s: RLSettings, later: bool = False) -> dict[str, Any]:
     """The config every env of the run gets: the recipe's rewards with the overrides, the task
     (`later`: the task of the training envs after --later-from-steps)."""
     config: dict[str, Any] = {}
-    rewards = {**RECIPE_REWARDS[s.task], **s.rewards, **(s.later_rewards if later else {})}
+    rewards = {**RECIPE_REWARDS[s.task], **s.rewards}
+    if later and s.later_rewards:
+        rewards.update(json_object(s.later_rewards, "--later-rewards"))
     if rewards:
         config["rewards"] = rewards
     task = json_object(s.task_config, "--task-config")

@@ -37,3 +37,29 @@ def test_shipped_policy_metadata(name):
     model = onnx.load(str(POLICIES_DIR / f"{name}.onnx"))
     assert model.opset_import[0].version == meta["opset"]
     assert [i.name for i in model.graph.input] == ["obs"] and [o.name for o in model.graph.output] == ["action"]
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_rl_policy_reproduce_line_gives_its_settings(name):
+    """The shipped policy's `reproduce` command, parsed as the trainer would, gives back the
+    settings it was trained with (so a change to the recipe or the flags cannot orphan it)."""
+    import shlex
+    from dataclasses import asdict
+
+    from cascade_train import rl
+
+    meta = json.loads((POLICIES_DIR / f"{name}.json").read_text())
+    words = shlex.split(meta["reproduce"])
+    if "cascade_train.rl" not in words:
+        pytest.skip("not trained by cascade_train.rl")
+    settings = rl.parse(words[words.index("cascade_train.rl") + 1 :])
+    got = json.loads(json.dumps(asdict(settings), default=str))
+    trained = meta["hyperparameters"]
+    for key in rl.BOOKKEEPING:
+        got.pop(key, None)
+        trained.pop(key, None)
+    # Settings added after the policy was trained: it had their default.
+    defaults = json.loads(json.dumps(asdict(rl.RLSettings()), default=str))
+    for key in set(got) - set(trained):
+        assert got.pop(key) == defaults[key], key
+    assert got == trained

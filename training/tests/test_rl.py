@@ -218,10 +218,16 @@ def test_weights_seed_builds_the_networks_of_that_seed_and_leaves_the_rest(tmp_p
 
 
 def test_later_rewards_change_the_later_training_envs_only():
-    s = rl.parse(["catch", "--later-rewards", "handover", "1.0", "--later-from-steps", "100000"])
-    assert s.has_later and not rl.parse(["catch"]).has_later
+    s = rl.RLSettings(task="catch", later_rewards='{"handover": 1.0}', later_from_steps=100_000)
+    assert s.has_later and not rl.RLSettings(task="catch").has_later
     first, later = rl.env_config(s), rl.env_config(s, later=True)
     assert first["rewards"]["handover"] == rl.RECIPE_REWARDS["catch"]["handover"]
     assert later["rewards"] == {**rl.RECIPE_REWARDS["catch"], "handover": 1.0}
-    assert later["task"] == first["task"]  # no later task given: the tasks stay
-    assert "--later-rewards handover 1.0" in rl.reproduce_command(s)
+    assert "task" not in later  # no later task given: the tasks stay
+    recipe = rl.RECIPES["catch"]
+    assert rl.reproduce_args(recipe) == ["catch"]
+    changed = rl.replace(recipe, later_rewards='{"handover": 0.6}')
+    assert """--later-rewards '{"handover": 0.6}'""" in rl.reproduce_command(changed)
+    assert rl.parse(rl.reproduce_args(changed)) == changed
+    with pytest.raises(ValueError, match="--later-rewards must be a JSON object"):
+        rl.env_config(rl.replace(s, later_rewards="[1]"), later=True)
