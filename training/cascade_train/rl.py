@@ -230,6 +230,11 @@ def reproduce_args(s: RLSettings) -> list[str]:
     return to_argv(s, base, positional=("task",), ignore=BOOKKEEPING)
 
 
+def recorded_settings(s: RLSettings) -> dict[str, Any]:
+    """`s` as the policy metadata records it (`hyperparameters`): plain JSON values."""
+    return json.loads(json.dumps(asdict(s), default=str))
+
+
 def reproduce_command(s: RLSettings) -> str:
     return command_line(
         "bash scripts/setup-python.sh && training/.venv/bin/python -m cascade_train.rl", reproduce_args(s)
@@ -431,9 +436,9 @@ class Monitor(BaseCallback):
 
     def switch_tasks(self) -> None:
         """From now on the training envs draw --later-task-config's episodes, rewarded with
-        --later-rewards' weights. The episodes in
-        progress end here as cut off (truncated: the critic bootstraps from where they stopped, and
-        no n-step return reaches across into the new episodes)."""
+        --later-rewards' weights. The episodes in progress end here as cut off (truncated: the
+        critic bootstraps from where they stopped, and no n-step return reaches across into the new
+        episodes)."""
         dones, infos, new_obs = self.locals["dones"], self.locals["infos"], self.locals["new_obs"]
         for i in np.flatnonzero(~dones):
             infos[i]["terminal_observation"] = new_obs[i].copy()
@@ -510,7 +515,7 @@ def train(s: RLSettings) -> dict:
             "referenceQueries": reference_queries,
             "trainingSeconds": round(wall, 1),
             "cutShortByMinutes": monitor.cut_short,
-            "hyperparameters": json.loads(json.dumps(asdict(s), default=str)),
+            "hyperparameters": recorded_settings(s),
             "trainingEnvConfig": config,
             **({"laterTrainingEnvConfig": later, "laterFromSteps": monitor.switched_at} if later is not None else {}),
             "validation": monitor.best,

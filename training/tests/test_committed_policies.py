@@ -44,7 +44,6 @@ def test_shipped_rl_policy_reproduce_line_gives_its_settings(name):
     """The shipped policy's `reproduce` command, parsed as the trainer would, gives back the
     settings it was trained with (so a change to the recipe or the flags cannot orphan it)."""
     import shlex
-    from dataclasses import asdict
 
     from cascade_train import rl
 
@@ -53,13 +52,13 @@ def test_shipped_rl_policy_reproduce_line_gives_its_settings(name):
     if "cascade_train.rl" not in words:
         pytest.skip("not trained by cascade_train.rl")
     settings = rl.parse(words[words.index("cascade_train.rl") + 1 :])
-    got = json.loads(json.dumps(asdict(settings), default=str))
+    got = rl.recorded_settings(settings)
     trained = meta["hyperparameters"]
     for key in rl.BOOKKEEPING:
         got.pop(key, None)
         trained.pop(key, None)
     # Settings added after the policy was trained: it had their default.
-    defaults = json.loads(json.dumps(asdict(rl.RLSettings()), default=str))
+    defaults = rl.recorded_settings(rl.RLSettings())
     for key in set(got) - set(trained):
         assert got.pop(key) == defaults[key], key
     assert got == trained
