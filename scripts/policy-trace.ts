@@ -12,6 +12,8 @@
 import { loadPolicyFolder } from '../src/cli/policyFolder';
 import type { Policy } from '../src/control/policy';
 import { judgeJuggle } from '../src/control/verdictRun';
+import { handoverStateOfObservation } from '../src/env/handover';
+import { catchObservationSpace, throwObservationSpace } from '../src/env/observations';
 import { defaultJugglerDef } from '../src/sim/def';
 import { parseSiteswap } from '../src/siteswap/index';
 
@@ -83,26 +85,32 @@ async function main(): Promise<void> {
   const loaded = await loadPolicyFolder(a.policies);
   if (!loaded.ok) fail(loaded.message);
   let { catch: catchPolicy, throw: throwPolicy } = loaded.policies;
-  // Throw observation: palm 0-1, palm velocity 2-3, ball 4-7, joint angles 8-10, joint speeds
-  // 11-13, time left 14, wanted release velocity 15-16 (src/env/observations.ts).
+  const def = defaultJugglerDef();
+  // Where each observation field is, from the observation spaces' names (src/env/observations.ts).
+  const at = (names: string[]) => (name: string) => names.indexOf(name);
+  const t = at(throwObservationSpace(def).names);
+  const c = at(catchObservationSpace(def).names);
+  const [left, wantVx, wantVy] = [t('time_left'), t('want_vx'), t('want_vy')];
   const starts: Float32Array[] = [];
   const lastLeft = new Map<string, number>(); // per wanted velocity: the time left last seen
   if (a.mode === 'starts')
     throwPolicy = watched(throwPolicy, (o) => {
-      const key = `${o[15].toFixed(2)},${o[16].toFixed(2)}`;
+      const key = `${o[wantVx].toFixed(2)},${o[wantVy].toFixed(2)}`;
       const before = lastLeft.get(key);
-      if ((before === undefined || o[14] > before + 1e-6) && o[16] >= a.minWantVy)
+      if ((before === undefined || o[left] > before + 1e-6) && o[wantVy] >= a.minWantVy)
         starts.push(o.slice());
-      lastLeft.set(key, o[14]);
+      lastLeft.set(key, o[left]);
     });
   let query = 0;
   if (a.mode === 'catch')
     catchPolicy = watched(catchPolicy, (o) => {
       query++;
+      const v = (name: string, digits = 3) => f(o[c(name)], digits);
       if (query % 3 === 0)
         console.log(
-          `query ${String(query).padStart(4)}  palm ${f(o[0])} ${f(o[1])}  v ${f(o[2], 2)} ${f(o[3], 2)}` +
-            `  ball ${f(o[4])} ${f(o[5])}  v ${f(o[6], 2)} ${f(o[7], 2)}  wind ${f(o[14], 1)}`,
+          `query ${String(query).padStart(4)}  palm ${v('hand_x')} ${v('hand_y')}` +
+            `  v ${v('hand_vx', 2)} ${v('hand_vy', 2)}  ball ${v('ball_x')} ${v('ball_y')}` +
+            `  v ${v('ball_vx', 2)} ${v('ball_vy', 2)}  wind ${v('wind_x', 1)}`,
         );
     });
   const report = await judgeJuggle({
@@ -112,21 +120,23 @@ async function main(): Promise<void> {
     controller: 'learned',
     options: { handPeriodS: 0.5, dwellRatio: 0.7, windMps2: a.windMps2, noiseScale: 0 },
     policies: { catch: catchPolicy, throw: throwPolicy },
-    def: defaultJugglerDef(),
+    def,
     nowMs: () => performance.now(),
   });
   console.log(`${a.pattern} for ${a.seconds} s, ${a.policies}: ${report.drops} drops`);
   if (a.mode === 'catch') return;
   console.log(`${starts.length} throws with a wanted vy of at least ${a.minWantVy} m/s`);
   if (starts.length === 0) return;
+  // The arm's state at the handover, read as the handover distance reads it (src/env/handover.ts).
+  const arm = handoverStateOfObservation;
   const columns: [string, (o: Float32Array) => number][] = [
-    ['palm x, m', (o) => o[0]],
-    ['palm y, m', (o) => o[1]],
-    ['palm vx, m/s', (o) => o[2]],
-    ['palm vy, m/s', (o) => o[3]],
-    ['hand angle, rad', (o) => o[8] + o[9] + o[10]],
-    ['wrist speed, rad/s', (o) => o[13]],
-    ['time left, s', (o) => o[14]],
+    ['palm x, m', (o) => o[t('hand_x')]],
+    ['palm y, m', (o) => o[t('hand_y')]],
+    ['palm vx, m/s', (o) => arm(o).palmVx],
+    ['palm vy, m/s', (o) => arm(o).palmVy],
+    ['hand angle, rad', (o) => arm(o).handAngleRad],
+    ['wrist speed, rad/s', (o) => arm(o).wristSpeedRadPerS],
+    ['time left, s', (o) => o[left]],
   ];
   console.log(`${''.padEnd(20)}    5th    50th    95th`);
   for (const [name, get] of columns) {
