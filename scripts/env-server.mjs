@@ -2,7 +2,7 @@
 // clients spawn): bundles src/server/envServer.ts with esbuild, then runs the bundle
 // in this process. Bundled, every call between our modules is a plain call (tsx's per-module
 // transform routes each imported name through a getter), which makes the env step measurably
-// cheaper (docs/results-archive/2026-12-13.md, "Env server, third session"). The bundle is built from the TypeScript source at every
+// cheaper (docs/experiments/2026-12-13-results-archive.md, "Env server, third session"). The bundle is built from the TypeScript source at every
 // start (~0.2 s), so it cannot go stale; it is written under node_modules/.cache, one folder per
 // content hash, by rename, so servers starting side by side never see a half-written file; bundles
 // of other versions are removed after a day.
