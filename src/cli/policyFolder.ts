@@ -1,6 +1,5 @@
 // The learned policies from a folder on disk (`policies/` unless told otherwise), for the command
-// line and the server's data tools: Node's fs reads the files, src/control/policyLoader.ts does
-// the rest.
+// line and the scripts: Node's fs reads the files, src/control/policyLoader.ts does the rest.
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { loadPolicyPair, type PolicyPairResult } from '../control/policyLoader';

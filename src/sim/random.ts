@@ -1,5 +1,5 @@
-// The one seeded random module: everything that draws (episode sampling, datasets, benchmarks,
-// test fixtures) takes its numbers from `mulberry32` and the derived draws below, so a seed means
+// The one seeded random module: everything that draws (episode sampling, benchmarks, test
+// fixtures) takes its numbers from `mulberry32` and the derived draws below, so a seed means
 // the same sequence everywhere. No DOM, no three.js: the core and the tools may import it.
 
 /** A source of uniform floats in [0, 1). */

@@ -1,5 +1,5 @@
 // The one seeded random module: its sequences are part of every seeded result (env episodes,
-// datasets, fixtures), so they are pinned here; a change to them must be deliberate.
+// fixtures), so they are pinned here; a change to them must be deliberate.
 import { describe, expect, it } from 'vitest';
 import { mulberry32, normal, signedUnit, uniform } from '../../src/sim/random';
 
