@@ -2,7 +2,7 @@
 // folder served and copied into dist/, onnxruntime-web left un-prebundled so its wasm URL resolves.
 // The policies plugin serves the repository's policies/ at /policies/ in `vite` (dev) and copies it
 // into the build, adding policies/manifest.json (the files present), so the page can tell "not
-// shipped" from "broken" without requesting missing files (src/ui/policyLoader.ts reads it).
+// shipped" from "broken" without requesting missing files (src/ui/runtime/policyLoader.ts reads it).
 // The PWA plugin writes the service worker (build only) that makes the app work offline.
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
@@ -92,14 +92,14 @@ export function policiesPlugin(policiesDir: string): Plugin {
 }
 
 /**
- * The service worker (`dist/sw.js`, build only; src/ui/offline.ts registers it): it precaches both
+ * The service worker (`dist/sw.js`, build only; src/ui/app/offline.ts registers it): it precaches both
  * pages, the scripts and styles, onnxruntime's wasm (about 15 MB, hence the size limit) and the
  * policies with their manifest.json, and a new build's worker replaces the old one at once.
  */
 function offlinePlugin(): Plugin[] {
   return VitePWA({
     registerType: 'autoUpdate',
-    // src/ui/offline.ts registers it (no inline script: the pages' CSP allows none).
+    // src/ui/app/offline.ts registers it (no inline script: the pages' CSP allows none).
     injectRegister: false,
     devOptions: { enabled: false },
     manifest: {
@@ -154,7 +154,7 @@ export default defineConfig({
     host: '127.0.0.1',
     port: 5173,
     // Transform the app's modules while the browser is still opening.
-    warmup: { clientFiles: ['./src/ui/main.ts', './src/embed/embedPage.ts'] },
+    warmup: { clientFiles: ['./src/ui/app/main.ts', './src/embed/embedPage.ts'] },
   },
   preview: { host: '127.0.0.1', port: 4173 },
 });

@@ -29,7 +29,7 @@ export default defineConfig({
   // Emitted files (the margin's worker) are found relative to the script, wherever it is served.
   base: './',
   plugins: [copyOrtWasm()],
-  // Read by src/ui/policyLoader.ts: where onnxruntime-web finds the files above, relative to the script.
+  // Read by src/ui/runtime/policyLoader.ts: where onnxruntime-web finds the files above, relative to the script.
   define: { __CASCADE_ORT_WASM_DIR__: JSON.stringify('./ort/') },
   resolve: {
     alias: [{ find: /^onnxruntime-web$/, replacement: 'onnxruntime-web/wasm' }],

@@ -1,4 +1,4 @@
-// Browser benchmark of the app's difficulty check (src/ui/difficultyPanel.ts): the whole report,
+// Browser benchmark of the app's difficulty check (src/ui/feasibility/difficultyPanel.ts): the whole report,
 // margin and tempo map, in the page's Web Workers in headless Chromium, from the page's load to
 // the finished report, N loads. Run after `npx vite build`; prints one JSON line per run and a
 // summary with --json. The report's own `wallSeconds` starts when the workers are started.

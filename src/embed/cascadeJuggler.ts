@@ -3,7 +3,7 @@
 // noise (execution noise, × the human default; default 1), seed, speed, trails, controller
 // (learned|reference) and policies (URL of a folder with catch/throw .onnx).
 // A second badge shows the pattern's robustness margin against execution noise ("1.3×").
-import type { AppSettings } from '../ui/urlState';
+import type { AppSettings } from '../ui/runtime/urlState';
 import { elementBadge, elementSettings, SETTING_ATTRIBUTES } from './elementState';
 import { MiniJuggler } from './miniJuggler';
 

@@ -3,7 +3,7 @@
 // controller took over while juggling (the session's 'notice' events) for the badge.
 import type { PolicyRole } from '../control/policy';
 import type { SessionEvent } from '../control/session';
-import { DEFAULT_SETTINGS, parseSettings, type AppSettings } from '../ui/urlState';
+import { DEFAULT_SETTINGS, parseSettings, type AppSettings } from '../ui/runtime/urlState';
 
 /** The attributes read as settings (`policies` is read apart: it is a URL, not a setting). */
 export const SETTING_ATTRIBUTES = [

@@ -1,8 +1,8 @@
 // Entry point of embed.html: the juggler from the URL's settings, a play button and a link to the
 // full app; everything sized by the iframe.
-import '../ui/app.css';
-import { installDebugHooks, runnerHooks } from '../ui/debugHooks';
-import { parseSettings, serializeSettings } from '../ui/urlState';
+import '../ui/runtime/app.css';
+import { installDebugHooks, runnerHooks } from '../ui/runtime/debugHooks';
+import { parseSettings, serializeSettings } from '../ui/runtime/urlState';
 import { MiniJuggler } from './miniJuggler';
 
 function notice(message: string): void {

@@ -3,7 +3,7 @@
 // pattern's robustness margin (the compact form of the app's difficulty check) from a worker.
 import type { PolicyRole } from '../control/policy';
 import type { Pattern } from '../siteswap/types';
-import { BallColours } from '../ui/ballColours';
+import { BallColours } from '../ui/runtime/ballColours';
 import {
   createSession,
   parsePattern,
@@ -11,12 +11,12 @@ import {
   sessionOptionsOf,
   unsupportedReason,
   type Controller,
-} from '../ui/jugglerFactory';
-import { JugglerRunner, type RunnerFrame } from '../ui/jugglerRunner';
+} from '../ui/runtime/jugglerFactory';
+import { JugglerRunner, type RunnerFrame } from '../ui/runtime/jugglerRunner';
 import { defaultFeasibilitySettings } from '../control/feasibilityReport';
-import { startFeasibility, type FeasibilityRun } from '../ui/feasibilityPool';
-import { loadLearnedController } from '../ui/policyLoader';
-import { DEFAULT_SETTINGS, type AppSettings } from '../ui/urlState';
+import { startFeasibility, type FeasibilityRun } from '../ui/runtime/feasibilityPool';
+import { loadLearnedController } from '../ui/runtime/policyLoader';
+import { DEFAULT_SETTINGS, type AppSettings } from '../ui/runtime/urlState';
 import { takeOverRoles } from './elementState';
 
 export interface MiniJugglerHooks {

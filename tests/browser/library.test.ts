@@ -3,7 +3,7 @@
 // Content-Security-Policy unchanged, and no console errors.
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { PATTERN_LIBRARY } from '../../src/ui/patternLibrary';
+import { PATTERN_LIBRARY } from '../../src/ui/library/patternLibrary';
 import {
   BEATS_TIMEOUT_MS,
   debugSnapshot,

@@ -30,7 +30,7 @@ import {
   preflightFeasibility,
   runFeasibilityJob,
 } from '../../src/control/feasibilityReport';
-import { DWELL_RATIO_RANGE, HAND_PERIOD_RANGE_S } from '../../src/ui/urlState';
+import { DWELL_RATIO_RANGE, HAND_PERIOD_RANGE_S } from '../../src/ui/runtime/urlState';
 
 const SETTINGS: MarginSettings = {
   sustainS: 10,

@@ -4,7 +4,7 @@
 // listeners.
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import type * as THREE from 'three';
-import { JugglerRunner } from '../../src/ui/jugglerRunner';
+import { JugglerRunner } from '../../src/ui/runtime/jugglerRunner';
 import { JugglerView } from '../../src/view/jugglerView';
 
 function fakeCanvas(): HTMLCanvasElement {

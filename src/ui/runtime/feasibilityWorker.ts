@@ -1,0 +1,63 @@
+// The feasibility report's worker: loads the policies once (the learned ones by fetch, or the
+// reference controller), then runs the jobs it is sent (src/control/feasibilityReport.ts) off the
+// page's thread, so the animation never waits on a juggle. Protocol: feasibilityMessages.ts.
+import { runFeasibilityJob } from '../../control/feasibilityReport';
+import type { Policy } from '../../control/policy';
+import type { FeasibilityWorkerReply, FeasibilityWorkerRequest } from './feasibilityMessages';
+import { referenceController, type ControllerKind } from './jugglerFactory';
+import { loadLearnedController } from './policyLoader';
+
+/** The parts of a dedicated worker's global scope used here (the DOM lib types `self` as Window). */
+interface WorkerScope {
+  onmessage: ((event: MessageEvent<FeasibilityWorkerRequest>) => void) | null;
+  postMessage(message: FeasibilityWorkerReply): void;
+}
+
+const scope = self as unknown as WorkerScope;
+let ready: Promise<{ kind: ControllerKind; policies: { catch: Policy; throw: Policy } }> | null =
+  null;
+
+scope.onmessage = (event) => {
+  const m = event.data;
+  if (m.type === 'init') {
+    ready = (async () => {
+      if (m.controller === 'learned') {
+        const r = await loadLearnedController(m.policiesBase, () => {}, m.hasManifest, m.wasmPaths);
+        if (r.ok) {
+          scope.postMessage({ type: 'ready', controller: 'learned', notice: null });
+          return r.controller;
+        }
+        scope.postMessage({ type: 'ready', controller: 'reference', notice: r.message });
+        return referenceController();
+      }
+      scope.postMessage({ type: 'ready', controller: 'reference', notice: null });
+      return referenceController();
+    })();
+    return;
+  }
+  void (async () => {
+    try {
+      if (!ready) throw new Error('the worker was sent a job before its init');
+      const controller = await ready;
+      const result = await runFeasibilityJob(
+        {
+          pattern: m.pattern,
+          options: m.options,
+          policies: controller.policies,
+          controller: controller.kind,
+          nowMs: () => performance.now(),
+        },
+        m.settings,
+        m.job,
+        (budgetS) => scope.postMessage({ type: 'progress', id: m.id, budgetS }),
+      );
+      scope.postMessage({ type: 'result', id: m.id, result });
+    } catch (e) {
+      scope.postMessage({
+        type: 'failed',
+        id: m.id,
+        message: e instanceof Error ? e.message : String(e),
+      });
+    }
+  })();
+};

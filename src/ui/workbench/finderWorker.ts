@@ -1,0 +1,40 @@
+// The pattern finder's worker: runs the notation library's findPatterns off the page's thread and
+// sends what it finds in batches, so the animation never waits on a search. Protocol:
+// finderMessages.ts. The page ends a search by terminating the worker.
+import { findPatterns } from '../../siteswap/finder';
+import type { FoundPattern } from '../../siteswap/finder';
+import type { FinderReply, FinderRequest } from './finderMessages';
+
+/** The parts of a dedicated worker's global scope used here (the DOM lib types `self` as Window). */
+interface WorkerScope {
+  onmessage: ((event: MessageEvent<FinderRequest>) => void) | null;
+  postMessage(message: FinderReply): void;
+}
+
+const scope = self as unknown as WorkerScope;
+/** A batch goes out at this many patterns, or this many ms after the last one went. */
+const BATCH_PATTERNS = 40;
+const BATCH_MS = 100;
+
+scope.onmessage = (event) => {
+  const { query, listed } = event.data;
+  let batch: FoundPattern[] = [];
+  let count = 0;
+  let sentAt = Date.now();
+  const flush = () => {
+    scope.postMessage({ type: 'batch', patterns: batch, count });
+    batch = [];
+    sentAt = Date.now();
+  };
+  const r = findPatterns(query, (p) => {
+    count++;
+    if (count <= listed) batch.push(p);
+    if (batch.length >= BATCH_PATTERNS || Date.now() - sentAt >= BATCH_MS) flush();
+  });
+  if (r.problem) {
+    scope.postMessage({ type: 'problem', message: r.problem });
+    return;
+  }
+  flush();
+  scope.postMessage({ type: 'done', count: r.count, stopped: r.stopped });
+};
