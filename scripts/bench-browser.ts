@@ -192,6 +192,8 @@ async function main(): Promise<number> {
         frameWorkMs(): number[];
         controller(): string;
         stats(): unknown;
+        stepMs(): number[];
+        renderMs(): number[];
       };
     };
     const metrics = async (): Promise<Record<string, number>> => {
@@ -201,7 +203,10 @@ async function main(): Promise<number> {
       return Object.fromEntries(r.metrics.map((m) => [m.name, m.value]));
     };
     const traceEvents: TraceEvent[] = [];
-    cdp.on('Tracing.dataCollected', (e: { value: TraceEvent[] }) => traceEvents.push(...e.value));
+    // playwright-core types trace events as string maps; they carry numbers (ts, dur, pid, tid).
+    cdp.on('Tracing.dataCollected', (e) =>
+      traceEvents.push(...(e.value as unknown as TraceEvent[])),
+    );
     await cdp.send('Tracing.start', {
       categories: 'devtools.timeline,v8,disabled-by-default-devtools.timeline',
       transferMode: 'ReportEvents',

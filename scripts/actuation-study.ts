@@ -1,10 +1,11 @@
 // The measurement behind the actuation choice (docs/physics.md): the thesis's explicit torque PD
 // (eq. 4.1, kp 1200, kv 70) applied with applyTorque versus the implicit motor servo, same arm.
+// Prints one JSON line per run: `npx tsx scripts/actuation-study.ts`.
 import { RevoluteJoint, Vec2, World, type Body } from 'planck';
-import { defaultJugglerDef, JOINT_COUNT, type JugglerDef } from './def';
-import { createWorld } from './world';
+import { defaultJugglerDef, JOINT_COUNT, type JugglerDef } from '../src/sim/def';
+import { createWorld } from '../src/sim/world';
 
-export interface ActuationResult {
+interface ActuationResult {
   method: string;
   /** Physics step, s. */
   stepS: number;
@@ -57,12 +58,7 @@ function buildTorqueArm(def: JugglerDef): {
 }
 
 /** Runs the thesis's explicit PD at `stepS`, torques capped at the def's limits or not. */
-export function explicitPdRun(
-  stepS: number,
-  capTorque: boolean,
-  kp = 1200,
-  kv = 70,
-): ActuationResult {
+function explicitPdRun(stepS: number, capTorque: boolean, kp = 1200, kv = 70): ActuationResult {
   const def = defaultJugglerDef();
   const { world, bodies, joints } = buildTorqueArm(def);
   const tgt = new Float64Array(3);
@@ -106,7 +102,7 @@ export function explicitPdRun(
 }
 
 /** Runs the world's implicit servo (motorSpeed = (kp/kv)(θ̄ − θ), torque-capped) at 10 ms. */
-export function servoRun(def: JugglerDef = defaultJugglerDef()): ActuationResult {
+function servoRun(def: JugglerDef = defaultJugglerDef()): ActuationResult {
   const w = createWorld(def, { arms: 'right' });
   const tgt = new Float64Array(3);
   const q = new Float64Array(3);
@@ -139,7 +135,7 @@ export function servoRun(def: JugglerDef = defaultJugglerDef()): ActuationResult
 }
 
 /** The comparison recorded in docs/physics.md. */
-export function compareActuation(): ActuationResult[] {
+function compareActuation(): ActuationResult[] {
   return [
     explicitPdRun(0.01, false),
     explicitPdRun(0.001, false),
@@ -149,3 +145,5 @@ export function compareActuation(): ActuationResult[] {
     servoRun(),
   ];
 }
+
+for (const r of compareActuation()) console.log(JSON.stringify(r));
