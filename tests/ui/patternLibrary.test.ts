@@ -1,6 +1,6 @@
 // Every library entry checked against the notation library and the director's verdict: valid,
 // named with its true ball count, in the right category, marked when the app cannot juggle it,
-// and reachable by its link and by search.
+// reachable by its link and by search; and the data file's reader, which refuses a malformed row.
 import { describe, expect, it } from 'vitest';
 import { unsupportedReason } from '../../src/control/verdict';
 import { parseSiteswap, throwCharValue } from '../../src/siteswap';
@@ -10,9 +10,11 @@ import {
   libraryLimitation,
   libraryLink,
   PATTERN_LIBRARY,
+  readLibraryRows,
   searchLibrary,
   type LibraryPattern,
 } from '../../src/ui/library/patternLibrary';
+import rows from '../../src/ui/library/patterns.json';
 import { parseSettings } from '../../src/ui/runtime/urlState';
 
 /**
@@ -181,5 +183,47 @@ describe('searchLibrary', () => {
     expect(found('(4, 2x)')).toEqual(['(4,2x)*', '(4,2x)(2x,4)']);
     expect(found('7531')).toEqual(['7531', '97531', 'b97531', 'db97531']);
     expect(found('[54]')).toEqual(['24[54]', '[54]24', '[54][22]2', '[54]5']);
+  });
+});
+
+describe('readLibraryRows (patterns.json)', () => {
+  const row = { pattern: '3', name: '3-ball cascade', description: 'The first pattern.' };
+  const withBasics = (basics: unknown): Record<string, unknown> => ({
+    ...Object.fromEntries(LIBRARY_CATEGORIES.map((c) => [c.id, []])),
+    basics,
+  });
+
+  it('reads the data file into the library, each row with its category, in category order', () => {
+    expect(readLibraryRows(rows)).toEqual(PATTERN_LIBRARY);
+    expect(PATTERN_LIBRARY.length).toBe(Object.values(rows).flat().length);
+    expect(readLibraryRows(withBasics([row]))).toEqual([{ ...row, category: 'basics' }]);
+  });
+
+  it('refuses a missing or unknown category, and data that is not an object', () => {
+    const { sync: _sync, ...noSync } = withBasics([row]);
+    expect(() => readLibraryRows(noSync)).toThrow('library category sync is not a list of rows');
+    expect(() => readLibraryRows({ ...withBasics([]), juggling: [] })).toThrow(
+      'unknown library categories: juggling',
+    );
+    expect(() => readLibraryRows([row])).toThrow('not an object of categories');
+    expect(() => readLibraryRows(null)).toThrow('not an object of categories');
+  });
+
+  it('refuses a row with a missing, empty, non-string or unknown field, naming the row', () => {
+    expect(() => readLibraryRows(withBasics([row, { ...row, name: '' }]))).toThrow(
+      'library row basics[1] needs a non-empty string name',
+    );
+    expect(() => readLibraryRows(withBasics([{ pattern: '3', name: 'x' }]))).toThrow(
+      'library row basics[0] needs a non-empty string description',
+    );
+    expect(() => readLibraryRows(withBasics([{ ...row, pattern: 3 }]))).toThrow(
+      'library row basics[0] needs a non-empty string pattern',
+    );
+    expect(() => readLibraryRows(withBasics([{ ...row, balls: 3 }]))).toThrow(
+      'library row basics[0] has unknown fields: balls',
+    );
+    expect(() => readLibraryRows(withBasics(['3']))).toThrow(
+      'library row basics[0] is not an object',
+    );
   });
 });
