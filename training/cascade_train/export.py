@@ -9,7 +9,6 @@ import json
 import os
 import platform
 import warnings
-from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -19,12 +18,8 @@ import stable_baselines3
 import torch as th
 from torch import nn
 
-from .algorithms import ALGORITHMS
 from .metadata import write_metadata
 from .onnx_fold import fold_file
-from .paths import POLICIES_DIR
-from .settings import command_line, to_argv
-from .spec import TEST_ENVS
 
 ONNX_OPSET = 17
 POLICY_FORMAT = "cascade-policy/1"
@@ -154,131 +149,3 @@ def export_model(model, spec_entry: dict, name: str, out_dir: Path, meta: dict) 
     }
     write_metadata(out_dir / f"{name}.json", metadata)
     return {"onnx": str(onnx_path), "parityMaxAbsDiff": diff}
-
-
-def warmstart_counts(bc: dict, summary: dict) -> dict:
-    """Steps, episodes and wall time of the imitation warm start alone (no RL update in it)."""
-    rounds = bc.get("dagger") or []
-    return {
-        # Env transitions the actor was fitted on: the reference's, then those DAgger visited.
-        "steps": rounds[-1]["transitions"] if rounds else bc["transitions"],
-        "episodes": bc["episodes"] + sum(r["episodes"] for r in rounds),
-        "rlUpdates": 0,
-        "trainingSeconds": bc["seconds"],
-        "runTrainingSeconds": summary["trainingSeconds"],
-    }
-
-
-# TrainArgs fields that say where a run wrote and how it showed progress, not what it trained.
-BOOKKEEPING_FIELDS = ("resume", "run_dir", "checkpoint_every", "log_every", "export", "export_dir", "progress")
-
-
-def train_args_from_saved(args: dict):
-    """A run's TrainArgs from its checkpoint's saved `args` (JSON: paths as strings)."""
-    from .train_args import TrainArgs
-
-    known = {f.name for f in fields(TrainArgs)}
-    return TrainArgs(**{k: v for k, v in args.items() if k in known})
-
-
-def train_command(args: dict) -> str:
-    """`python -m cascade_train train ...` with the options of the saved run that are not defaults."""
-    from .train_args import TrainArgs
-
-    t = train_args_from_saved(args)
-    base = TrainArgs(task=t.task)
-    argv = to_argv(t, base, positional=("task",), ignore=BOOKKEEPING_FIELDS)
-    return command_line("training/.venv/bin/python -m cascade_train train", argv)
-
-
-def reproduce_command(args: dict, bc_command: str | None = None, warm_args: dict | None = None) -> str:
-    """The shell command that makes this run again; with `warm_args` (the args of the run whose
-    warm start `--init-from` loaded) that run's command comes first."""
-    parts = ["bash scripts/setup-python.sh"]
-    if bc_command:
-        parts.append(bc_command)
-    if warm_args is not None:
-        parts.append(train_command(warm_args))
-    parts.append(train_command(args))
-    return " && ".join(parts)
-
-
-def warm_start_args(summary: dict) -> dict | None:
-    """The args of the run whose warm start this run was initialised from (--init-from), if known."""
-    run = (summary.get("warmStart") or {}).get("run")
-    state_path = Path(run) / "checkpoint" / "state.json" if run else None
-    if state_path is None or not state_path.exists():
-        return None
-    return json.loads(state_path.read_text())["args"]
-
-
-def export_run(run_dir: Path, export_dir: Path | None = None, warmstart: bool = False) -> dict:
-    """Exports the latest checkpoint of a run (its summary.json says what it was), or with
-    `warmstart` the behaviour-cloned actor from before any RL update."""
-    from .vec_env import EnvServerVecEnv
-
-    summary = json.loads((run_dir / "summary.json").read_text())
-    state = json.loads((run_dir / "checkpoint" / "state.json").read_text())
-    args = state["args"]
-    task, algo = summary["task"], summary["algo"]
-    out = Path(export_dir) if export_dir else (run_dir / "export" if task in TEST_ENVS else POLICIES_DIR)
-    short_run_dir = run_dir.relative_to(run_dir.parents[2]) if len(run_dir.parents) > 2 else run_dir
-    env = EnvServerVecEnv(task, 1, seed=summary["seed"])
-    try:
-        source = "warmstart" if warmstart else "checkpoint"
-        model = ALGORITHMS[algo].load(run_dir / source / "model.zip", env=env, device="cpu")
-        model.load_replay_buffer(run_dir / "checkpoint" / "replay.pkl")
-        bc = summary.get("behaviourCloning")
-        if warmstart:
-            weight = (bc or {}).get("releaseStepWeight")
-            weighted = f", the release step weighted ×{weight:g} in the loss" if weight else ""
-            algorithm = f"behaviour cloning + DAgger of the reference controller{weighted} (no RL updates)"
-        elif algo == "td3bc":
-            algorithm = (
-                f"TD3+BC fine-tuning (SB3 {stable_baselines3.__version__} TD3, BC term in the actor loss) "
-                "of the behaviour cloning + DAgger warm start of the reference controller"
-            )
-        elif bc:
-            algorithm = (
-                f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__}), "
-                "warm-started by behaviour cloning + DAgger of the reference controller"
-            )
-        else:
-            algorithm = f"{algo.upper()} (stable-baselines3 {stable_baselines3.__version__})"
-        meta = {
-            "algorithm": algorithm,
-            "exportedFrom": source,
-            "hyperparameters": summary["hyperparameters"],
-            "seed": summary["seed"],
-            **(
-                warmstart_counts(bc, summary)
-                if warmstart
-                else {
-                    "steps": summary["steps"],
-                    "episodes": summary["episodes"],
-                    "rlUpdates": summary.get("rlUpdates"),
-                    "actorUpdates": summary.get("actorUpdates"),
-                    "trainingSeconds": summary["trainingSeconds"],
-                }
-            ),
-            **({"warmStart": summary["warmStart"]} if summary.get("warmStart") else {}),
-            # Reward weights etc. the policy was trained with; it runs (and was evaluated) in the
-            # default env, whose spec hash is the one above.
-            **({"trainingEnvConfig": summary["envConfig"]} if summary.get("envConfig") else {}),
-            **(
-                {"trainingRelativeReleaseWeight": summary["relativeReleaseWeight"]}
-                if summary.get("relativeReleaseWeight")
-                else {}
-            ),
-            "behaviourCloning": summary.get("behaviourCloning"),
-            "machine": machine_description(),
-            "reproduce": reproduce_command(args, (bc or {}).get("datasetCommand"), warm_start_args(summary))
-            + (
-                f" && training/.venv/bin/python -m cascade_train export {short_run_dir} --warmstart"
-                if warmstart
-                else ""
-            ),
-        }
-        return export_model(model, env.spec_entry, task, out, meta)
-    finally:
-        env.close()

@@ -1,23 +1,9 @@
-"""What an ended episode's final info says about the task: success for the progress display and
-the validation metrics (catch success and height error, throw release errors)."""
+"""What ended episodes' final infos say about the task: the validation metrics (catch success,
+height error and handover, throw release errors) and the score the best actor is chosen by."""
 
 from __future__ import annotations
 
 import numpy as np
-
-# A throw counts as a success for the progress display when its release velocity is this close.
-THROW_SUCCESS_RELATIVE_ERROR = 0.05
-
-
-def episode_success(info: dict) -> float | None:
-    """1/0 if the env's end-of-episode info says whether the task succeeded, else None."""
-    if "success" in info:
-        return float(bool(info["success"]))
-    if "caught" in info or "missed" in info:
-        return float(bool(info.get("caught", False)))
-    if "relativeVelocityError" in info:
-        return float(info["relativeVelocityError"] <= THROW_SUCCESS_RELATIVE_ERROR)
-    return None
 
 
 def validation_metrics(task: str, ends: list[dict]) -> dict[str, float]:

@@ -1,10 +1,10 @@
-"""Learning curves (the thesis's Fig. 8 and 9, for our runs): every run of a task on one plot,
-so DDPG and TD3 compare directly. Reads each run's charts.csv."""
+"""Learning curves (the thesis's Fig. 8 and 9, for our runs): the deterministic actor's validation
+figures of every RL run of a task on one plot, against env steps and wall clock, so seeds and
+algorithms compare directly. Reads each run's curve.csv (written by cascade_train.rl)."""
 
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 import matplotlib
@@ -25,52 +25,13 @@ def save_figure(fig, out: Path) -> Path:
     return out
 
 
-def read_charts(path: Path) -> dict[str, list[float]]:
+def read_curve(path: Path) -> dict[str, list[float]]:
     cols: dict[str, list[float]] = {}
     with path.open() as f:
         for row in csv.DictReader(f):
             for k, v in row.items():
                 cols.setdefault(k, []).append(float(v))
     return cols
-
-
-def run_label(run: Path, task: str) -> str:
-    """`td3-s1, BC+DAgger warm start` or `ddpg-s0, from scratch` (from the run's saved args)."""
-    label = run.name.removeprefix(f"{task}-")
-    state = run / "checkpoint" / "state.json"
-    if state.exists():
-        args = json.loads(state.read_text()).get("args", {})
-        warm = args.get("bc_dataset") not in (None, "None")
-        label += ", BC+DAgger warm start" if warm else ", from scratch"
-        if (args.get("env_config") or {}).get("rewards") or args.get("relative_release_weight"):
-            # Its rewards are not on the same scale as the default-weight runs'.
-            label += ", own reward weights"
-    return label
-
-
-def plot_learning_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
-    """Plots episode reward and success rate against env steps for every `<task>-*` run."""
-    if out is None:
-        # Only the real runs (training/runs) draw the curves committed under docs/.
-        official = task not in TEST_ENVS and runs_dir.resolve() == RUNS_DIR.resolve()
-        out = (DOCS_DIR if official else runs_dir) / f"learning-curve-{task}.png"
-    runs = sorted(p for p in runs_dir.glob(f"{task}-*") if (p / "charts.csv").exists())
-    fig, (ax_r, ax_s) = plt.subplots(1, 2, figsize=(11, 4))
-    for run in runs:
-        c = read_charts(run / "charts.csv")
-        if not c.get("step"):
-            continue
-        label = run_label(run, task)
-        steps = [s / 1000 for s in c["step"]]
-        ax_r.plot(steps, c["episode_reward"], label=label)
-        ax_s.plot(steps, c["success_rate"], label=label)
-    ax_r.set(title=f"{task}: mean episode reward (last 100)", xlabel="env steps (thousands)", ylabel="reward")
-    ax_s.set(title=f"{task}: success rate (last 100)", xlabel="env steps (thousands)", ylabel="success")
-    for ax in (ax_r, ax_s):
-        ax.grid(alpha=0.3)
-        if runs:
-            ax.legend(fontsize=7)
-    return save_figure(fig, out)
 
 
 # Per task: (curve.csv column, title, target line, log scale) of each panel row.
@@ -105,7 +66,7 @@ def plot_rl_curves(task: str, runs_dir: Path, out: Path | None = None) -> Path:
     for row, (key, title, target, log) in enumerate(metrics):
         ax_steps, ax_wall = axes[row]
         for run in runs:
-            c = read_charts(run / "curve.csv")
+            c = read_curve(run / "curve.csv")
             if not c.get(key):
                 continue
             label = run.name.removeprefix(f"rl-{task}-")

@@ -17,7 +17,6 @@ import csv
 import json
 import sys
 import time
-from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -32,6 +31,7 @@ from tqdm import tqdm
 
 from .outcomes import validation_metrics
 from .paths import RUNS_DIR
+from .sb3_ties import end_episodes_here, torch_seeded_apart, update_count
 from .settings import command_line, json_object, to_argv
 
 Task = Literal["catch", "throw", "test-reach"]
@@ -42,7 +42,7 @@ class RLSettings:
     """One RL training run. The defaults of each task are its recipe (RECIPES below)."""
 
     task: Task = "catch"
-    """env to learn: catch, throw (test-reach: the pipeline's test env)"""
+    """env to learn: catch, throw (test-reach: the trainer's own test env)"""
     algo: Literal["td3", "ddpg"] = "td3"
     """TD3 (clipped double Q, delayed actor, target smoothing) or DDPG (as in the thesis)"""
     seed: int = 0
@@ -278,27 +278,6 @@ def make_noise(s: RLSettings, action_dim: int) -> ScheduledNoise:
     )
 
 
-@contextmanager
-def torch_seeded_apart(weights_seed: int | None):
-    """While the model is built, SB3's seeding (python, numpy, torch from the model's seed) seeds
-    torch with `weights_seed` instead (None: as SB3 does)."""
-    if weights_seed is None:
-        yield
-        return
-    import stable_baselines3.common.base_class as base
-
-    def seed_all_but_torch(seed: int, using_cuda: bool = False) -> None:
-        set_random_seed(seed, using_cuda)
-        th.manual_seed(weights_seed)
-
-    saved = base.set_random_seed
-    base.set_random_seed = seed_all_but_torch
-    try:
-        yield
-    finally:
-        base.set_random_seed = saved
-
-
 def make_model(s: RLSettings, env):
     from .algorithms import ALGORITHMS, FEATURES
 
@@ -385,7 +364,7 @@ class Monitor(BaseCallback):
         row = {
             "env_steps": int(self.num_timesteps),
             "wall_seconds": round(self.wall(), 1),
-            "updates": int(self.model._n_updates),
+            "updates": update_count(self.model),
             "noise_sigma": self.model.action_noise.sigma,
             "episodes": self.episodes,
             **m,
@@ -422,7 +401,7 @@ class Monitor(BaseCallback):
     def update_average(self) -> None:
         """Exponential moving average of the actor's weights (Polyak averaging for evaluation):
         the actor's own weights jitter from update to update, their average much less."""
-        if not self.emas or self.model._n_updates == 0:
+        if not self.emas or update_count(self.model) == 0:
             return
         current = self.model.actor.state_dict()
         for d, ema in self.emas.items():
@@ -439,14 +418,9 @@ class Monitor(BaseCallback):
         --later-rewards' weights. The episodes in progress end here as cut off (truncated: the
         critic bootstraps from where they stopped, and no n-step return reaches across into the new
         episodes)."""
-        dones, infos, new_obs = self.locals["dones"], self.locals["infos"], self.locals["new_obs"]
-        for i in np.flatnonzero(~dones):
-            infos[i]["terminal_observation"] = new_obs[i].copy()
-            infos[i]["TimeLimit.truncated"] = True
-        dones[:] = True
         # Fresh env seeds, apart from the first episodes' (seed + i).
         self.training_env.reopen(self.later_config, seed=self.s.seed + self.num_timesteps)
-        new_obs[:] = self.training_env.reset()
+        end_episodes_here(self.locals, self.training_env.reset())
         self.switched_at = int(self.num_timesteps)
         self.later_config = None
         self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] training envs: the later tasks and rewards")
@@ -511,7 +485,7 @@ def train(s: RLSettings) -> dict:
             "seed": s.seed,
             "steps": int(model.num_timesteps),
             "episodes": monitor.episodes,
-            "rlUpdates": int(model._n_updates),
+            "rlUpdates": update_count(model),
             "referenceQueries": reference_queries,
             "trainingSeconds": round(wall, 1),
             "cutShortByMinutes": monitor.cut_short,

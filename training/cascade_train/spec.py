@@ -16,7 +16,7 @@ from gymnasium import spaces
 
 from .paths import ENV_SPEC_PATH
 
-# Envs that exist only to test the pipeline: their spec comes from the server, not the file.
+# Envs that exist only to test the trainer: their spec comes from the server, not the file.
 TEST_ENVS = {"test-reach"}
 
 

@@ -31,4 +31,4 @@ def test_no_import_cycles():
     for module in sorted(graph):
         if module not in state:
             visit(module, [module])
-    assert "train" in graph and "bc" in graph
+    assert "rl" in graph and "sb3_ties" in graph
