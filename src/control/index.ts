@@ -2,9 +2,9 @@
 // the notation services for a pattern; entry points (CLI, web app, embed) drive the session.
 // Browser-safe: no Node APIs here.
 import { defaultJugglerDef, type JugglerDef } from '../sim';
-import { createDirectorNotation } from './directorNotation';
+import { createDirectorNotation } from './director/notation';
 import { checkNoiseScale, checkNoiseSeed, createExecutionNoise } from './executionNoise';
-import { PlanckDirectorWorld } from './directorPlanckWorld';
+import { PlanckDirectorWorld } from './director/planckWorld';
 import type { Pattern } from '../siteswap/types';
 import type { Policy } from './policy';
 import { createReferencePolicies } from './reference';
@@ -15,7 +15,7 @@ import { unsupportedReason } from './verdict';
 
 export type { Policy, PolicyRole } from './policy';
 export type { JugglerSession, SessionEvent, SessionOptions, SessionStats } from './session';
-export { Director } from './director';
+export { Director } from './director/director';
 export type { PolicyNotice } from './supervisedPolicy';
 export { SupervisedDirector } from './supervisedSession';
 export { describePattern, unsupportedReason, type Verdict } from './verdict';

@@ -2,7 +2,7 @@
 // It owns the world, the director and the two policies; the director implements it.
 import type { SceneSnapshot } from '../sim/snapshot';
 import type { Pattern } from '../siteswap/types';
-import type { BeatClock } from './directorClock';
+import type { BeatClock } from './director/clock';
 import type { PolicyRole } from './policy';
 
 export interface SessionOptions {

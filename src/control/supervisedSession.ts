@@ -1,7 +1,7 @@
 // The session entry points get: the director, with its policies under supervision
 // (supervisedPolicy.ts). A policy replaced by the reference controller shows up as a 'notice'
 // event among the drained events, and in policyNotices() for reports.
-import { Director, type DirectorConfig } from './director';
+import { Director, type DirectorConfig } from './director/director';
 import type { SessionEvent } from './session';
 import type { PolicyNotice, PolicySupervisor } from './supervisedPolicy';
 

@@ -5,7 +5,7 @@
 import type { Pattern } from '../siteswap/types';
 import type { JugglerDef } from '../sim';
 import { REACH_TIMES_LEFT_S } from '../env/bodyReach';
-import { BODY_REACH_MPS } from './directorTargets';
+import { BODY_REACH_MPS } from './director/targets';
 import { HUMAN_NOISE_SCALE } from './executionNoise';
 import type { SessionOptions } from './session';
 import type { DropCause } from './verdictDiagnosis';

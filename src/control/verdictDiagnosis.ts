@@ -1,7 +1,7 @@
 // Drop diagnosis: given the throw a dropped ball last left the hand with, say what went wrong --
 // too short, too long, too wide or too narrow, or a good throw the catching hand missed.
 import type { Hand } from '../siteswap/types';
-import { ballisticPositionM, descendingCrossingTimeS, GRAVITY_MPS2 } from './directorTargets';
+import { ballisticPositionM, descendingCrossingTimeS, GRAVITY_MPS2 } from './director/targets';
 
 /** A flight-time error above this (s) blames the throw's height. */
 export const DROP_TIME_TOLERANCE_S = 0.06;

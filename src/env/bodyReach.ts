@@ -55,7 +55,7 @@ const SIDEWAYS_WEIGHT = 3;
 /**
  * The fastest stroke `reachTable()` found (2026-12-15, docs/RESULTS.md "Physics"): an 11's
  * direction, 0.2 s from the catch, released 14.10 m/s along it, 1.7 % sideways, 9.96 cm from the
- * throw point. BODY_REACH_MPS (src/control/directorTargets.ts) is this speed; the test
+ * throw point. BODY_REACH_MPS (src/control/director/targets.ts) is this speed; the test
  * tests/env/bodyReach.test.ts replays the stroke, so the figure cannot outlive the body it was
  * measured on.
  */

@@ -56,7 +56,7 @@ describe('pattern library panel', () => {
     await page.waitForURL(/pattern=71/);
     await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
     expect(await page.locator('#pattern').inputValue()).toBe('71');
-    // The balls after the first two are fed in over the first beats (directorStartup.ts).
+    // The balls after the first two are fed in over the first beats (director/startup.ts).
     await expect
       .poll(async () => (await debugSnapshot(page))!.ballCount, { timeout: BEATS_TIMEOUT_MS })
       .toBe(4);
@@ -80,7 +80,7 @@ describe('pattern library panel', () => {
     await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 30_000 });
     expect(await page.locator('#pattern').inputValue()).toBe('<3p|3p>');
     await expect.poll(() => page.locator('#pattern-issues').textContent()).toContain('passing');
-    // Two balls start in the hands; the third is fed in a moment later (directorStartup.ts), so
+    // Two balls start in the hands; the third is fed in a moment later (director/startup.ts), so
     // the count is polled (after five frames a clean-clone CI run once saw only the two).
     await expect
       .poll(async () => (await debugSnapshot(page))!.ballCount, { timeout: BEATS_TIMEOUT_MS })

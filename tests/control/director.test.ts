@@ -1,8 +1,8 @@
 // The director's juggling sequence over a kinematic world with perfect hands: every pattern must
 // run without a drop, and a spoiled throw must be diagnosed; no planck physics involved here.
 import { describe, expect, it } from 'vitest';
-import { Director } from '../../src/control/director';
-import { createDirectorNotation } from '../../src/control/directorNotation';
+import { Director } from '../../src/control/director/director';
+import { createDirectorNotation } from '../../src/control/director/notation';
 import { parseSiteswap } from '../../src/siteswap';
 import { KinematicWorld, zeroPolicy } from './kinematicWorld';
 import { defaultTaskDistribution, longestThrowTimeLeftS } from '../../src/env/tasks';

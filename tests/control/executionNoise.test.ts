@@ -5,8 +5,8 @@
 import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
 import { run as juggle } from '../../src/cli/commands/juggle';
-import { Director } from '../../src/control/director';
-import { createDirectorNotation } from '../../src/control/directorNotation';
+import { Director } from '../../src/control/director/director';
+import { createDirectorNotation } from '../../src/control/director/notation';
 import {
   checkNoiseScale,
   createExecutionNoise,

@@ -1,7 +1,7 @@
 // A kinematic stand-in for the planck scene, to test the director's bookkeeping alone: hands are
 // perfect (a release leaves at exactly the wanted velocity from the throw point; an empty catching
 // hand catches a ball coming down through its catch height near its catch point). Test-only.
-import type { DirectorWorld, DirectorWorldEvent } from '../../src/control/directorWorld';
+import type { DirectorWorld, DirectorWorldEvent } from '../../src/control/director/world';
 import type { Policy } from '../../src/control/policy';
 import type { Hand } from '../../src/siteswap/types';
 import type { SceneSnapshot } from '../../src/sim/snapshot';

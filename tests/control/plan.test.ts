@@ -1,6 +1,6 @@
 // Unit tests of the director's pure parts: beat clock, throw plan, start-up, throw targets.
 import { describe, expect, it } from 'vitest';
-import { createBeatClock, stepsUntil } from '../../src/control/directorClock';
+import { createBeatClock, stepsUntil } from '../../src/control/director/clock';
 import {
   asyncValuesSegment,
   patternSegment,
@@ -8,13 +8,13 @@ import {
   slotsToState,
   ThrowPlan,
   type BallSlot,
-} from '../../src/control/directorPlan';
-import { startupPlan } from '../../src/control/directorStartup';
+} from '../../src/control/director/plan';
+import { startupPlan } from '../../src/control/director/startup';
 import {
   ballisticPositionM,
   descendingCrossingTimeS,
   throwVelocityMps,
-} from '../../src/control/directorTargets';
+} from '../../src/control/director/targets';
 import type { Hand, Pattern } from '../../src/siteswap/types';
 
 /** A hand-written async vanilla Pattern (the tests must not depend on the parser's details). */

@@ -2,8 +2,8 @@
 // stand-in world (perfect hands, so every ball the plan keeps up stays up), plus the reproducers
 // of quick changes that once left the pattern and the balls on stage disagreeing.
 import { describe, expect, it } from 'vitest';
-import { Director } from '../../src/control/director';
-import { createDirectorNotation } from '../../src/control/directorNotation';
+import { Director } from '../../src/control/director/director';
+import { createDirectorNotation } from '../../src/control/director/notation';
 import { ExecutionNoise } from '../../src/control/executionNoise';
 import { parseSiteswap } from '../../src/siteswap';
 import { KinematicWorld, zeroPolicy } from './kinematicWorld';

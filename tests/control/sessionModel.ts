@@ -3,7 +3,7 @@
 // policies and steps, checked against a model of what must hold once the director settles.
 import fc from 'fast-check';
 import { expect } from 'vitest';
-import type { Director } from '../../src/control/director';
+import type { Director } from '../../src/control/director/director';
 import { parseSiteswap } from '../../src/siteswap';
 
 /** A session under test and how many balls its world has on stage (held or in the air). */

@@ -1,6 +1,6 @@
 // Tests of the verdict text and the drop diagnosis (too short, too long, too wide, missed catch).
 import { describe, expect, it } from 'vitest';
-import { throwVelocityMps } from '../../src/control/directorTargets';
+import { throwVelocityMps } from '../../src/control/director/targets';
 import { invalidNotationReasons, outcomeReason, speedReasons } from '../../src/control/verdict';
 import { diagnoseDrop, type ThrowRecord } from '../../src/control/verdictDiagnosis';
 

@@ -12,7 +12,7 @@ import {
   REACH_WITNESS,
   strokeOutcome,
 } from '../../src/env/bodyReach';
-import { BODY_REACH_MPS } from '../../src/control/directorTargets';
+import { BODY_REACH_MPS } from '../../src/control/director/targets';
 
 describe('body reach', () => {
   it('the stored stroke releases at the reach the verdict uses, near the throw point', () => {

@@ -5,7 +5,7 @@
 // execution noise unless given --noise 0, which measures the policies alone.
 import { printJsonLine } from '../args';
 import { parseSiteswap } from '../../siteswap/index';
-import { BODY_REACH_MPS } from '../../control/directorTargets';
+import { BODY_REACH_MPS } from '../../control/director/targets';
 import {
   judgeJuggle,
   lastReason,

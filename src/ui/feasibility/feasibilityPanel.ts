@@ -1,7 +1,7 @@
 // What the page shows about the juggle: the pattern's facts and the director's verdict line, the
 // ladder diagram with its playhead, ball colours by orbit, the live counts and throw errors, the
 // velocity plot, the first drop's diagnosis and the latest pattern change.
-import type { BeatClock } from '../../control/directorClock';
+import type { BeatClock } from '../../control/director/clock';
 import { noiseWords } from '../../control/executionNoise';
 import type { SessionEvent } from '../../control/session';
 import { describePattern, unsupportedReason } from '../../control/verdict';

@@ -3,8 +3,8 @@
 // beat >= 0 came from one of those virtual throws. The first ball due in each hand starts in that
 // hand; the others are fed in along the very trajectory their virtual throw would have given them,
 // so they arrive exactly on the beats the pattern's state says.
-import type { Hand } from '../siteswap/types';
-import type { ThrowPlan } from './directorPlan';
+import type { Hand } from '../../siteswap/types';
+import type { ThrowPlan } from './plan';
 
 /** A ball that enters the scene along a throw nobody in the scene made. */
 export interface FedBall {

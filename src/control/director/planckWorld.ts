@@ -1,23 +1,23 @@
 // The DirectorWorld over the real planck scene (src/sim) and the envs' observation builders and
 // action mapping (src/env), so the policies see in the juggle exactly what they saw in training.
-import type { Hand } from '../siteswap/types';
+import type { Hand } from '../../siteswap/types';
 import {
   createWorld,
   defaultJugglerDef,
   readyPose,
   type JugglerDef,
   type JugglerWorld,
-} from '../sim';
-import type { SceneSnapshot } from '../sim/snapshot';
-import { applyAction } from '../env/actions';
+} from '../../sim';
+import type { SceneSnapshot } from '../../sim/snapshot';
+import { applyAction } from '../../env/actions';
 import {
   buildCatchObservation,
   buildThrowObservation,
   CATCH_OBS_SIZE,
   THROW_OBS_SIZE,
-} from '../env/observations';
-import { ACTION_SIZE } from '../env/actions';
-import type { DirectorWorld, DirectorWorldEvent } from './directorWorld';
+} from '../../env/observations';
+import { ACTION_SIZE } from '../../env/actions';
+import type { DirectorWorld, DirectorWorldEvent } from './world';
 
 export class PlanckDirectorWorld implements DirectorWorld {
   readonly world: JugglerWorld;

@@ -1,6 +1,6 @@
 // The throw plan: which hand throws what on every absolute beat, as a chain of segments (the running
 // pattern, transition throws, the next pattern). Pure bookkeeping: no physics, no timing in seconds.
-import type { Hand, Pattern } from '../siteswap/types';
+import type { Hand, Pattern } from '../../siteswap/types';
 
 /** What a hand does on a planned beat. */
 export type PlannedThrowKind =

@@ -1,7 +1,7 @@
 // What the director needs from a simulated world: the two-arm planck scene (through an adapter over
 // src/sim and src/env) or, in tests, a kinematic stand-in. World frame: metres, y up, +x = left.
-import type { Hand } from '../siteswap/types';
-import type { SceneSnapshot } from '../sim/snapshot';
+import type { Hand } from '../../siteswap/types';
+import type { SceneSnapshot } from '../../sim/snapshot';
 
 export interface DirectorWorldEvent {
   kind: 'catch' | 'drop' | 'nan';

@@ -1,10 +1,10 @@
 // The director's notation services over the siteswap library: parsing with readable messages,
 // the thesis's timing (eq. 2.1) for the session's hand period and dwell ratio, basic patterns.
-import { canWriteThrowValue, parseSiteswap, throwTiming, throwValueChar } from '../siteswap';
-import type { Pattern } from '../siteswap/types';
+import { canWriteThrowValue, parseSiteswap, throwTiming, throwValueChar } from '../../siteswap';
+import type { Pattern } from '../../siteswap/types';
 import type { DirectorNotation } from './director';
-import { directorTransition } from './directorTransition';
-import { invalidNotationReasons } from './verdict';
+import { directorTransition } from './transition';
+import { invalidNotationReasons } from '../verdict';
 
 export interface TimingSettings {
   handPeriodS: number;

@@ -1,16 +1,10 @@
 // Planning a pattern switch, without touching the juggle: the transition throws as plan segments,
 // a dry run over the balls in play (every beat has its ball, one ball per hand, the new pattern's
 // state reached), and whether a ball already in the air would land in a hand still busy.
-import type { Pattern } from '../siteswap/types';
-import {
-  patternSegment,
-  runPlan,
-  ThrowPlan,
-  type BallSlot,
-  type PlanSegment,
-} from './directorPlan';
-import { startupPlan } from './directorStartup';
-import type { DirectorTransition } from './directorTransition';
+import type { Pattern } from '../../siteswap/types';
+import { patternSegment, runPlan, ThrowPlan, type BallSlot, type PlanSegment } from './plan';
+import { startupPlan } from './startup';
+import type { DirectorTransition } from './transition';
 
 export interface SwitchRequest {
   /** The plan the switch cuts (the running one, or the one before a switch it replaces). */

@@ -2,27 +2,27 @@
 // and the throw plan, switches each hand between catch mode (empty) and throw mode (holding), asks
 // the two policies for actions in one batch per role, releases on the beat, and keeps the books
 // (throws, catches, drops with their diagnosis). Implements JugglerSession.
-import type { Hand, Pattern } from '../siteswap/types';
-import type { SceneSnapshot } from '../sim/snapshot';
-import type { Policy } from './policy';
-import type { JugglerSession, SessionEvent, SessionStats } from './session';
-import { createBeatClock, stepsUntil, type BeatClock } from './directorClock';
-import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './directorPlan';
-import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './directorSwitch';
-import { startupPlan, type FedBall } from './directorStartup';
+import type { Hand, Pattern } from '../../siteswap/types';
+import type { SceneSnapshot } from '../../sim/snapshot';
+import type { Policy } from '../policy';
+import type { JugglerSession, SessionEvent, SessionStats } from '../session';
+import { createBeatClock, stepsUntil, type BeatClock } from './clock';
+import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './plan';
+import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './switch';
+import { startupPlan, type FedBall } from './startup';
 import {
   ballisticPositionM,
   ballisticVelocityMps,
   BODY_REACH_MPS,
   throwVelocityMps,
-} from './directorTargets';
-import type { DirectorTransition } from './directorTransition';
-import type { DirectorWorld } from './directorWorld';
-import type { ExecutionNoise } from './executionNoise';
-import { handoverDistance, handoverStateOfObservation } from '../env/handover';
-import { defaultTaskDistribution, longestThrowTimeLeftS } from '../env/tasks';
-import { unsupportedReason } from './verdict';
-import { diagnoseDrop, handName, type DropDiagnosis, type ThrowRecord } from './verdictDiagnosis';
+} from './targets';
+import type { DirectorTransition } from './transition';
+import type { DirectorWorld } from './world';
+import type { ExecutionNoise } from '../executionNoise';
+import { handoverDistance, handoverStateOfObservation } from '../../env/handover';
+import { defaultTaskDistribution, longestThrowTimeLeftS } from '../../env/tasks';
+import { unsupportedReason } from '../verdict';
+import { diagnoseDrop, handName, type DropDiagnosis, type ThrowRecord } from '../verdictDiagnosis';
 
 /** A late catch still gets this much time in the hand before its throw, s. */
 export const LATE_MIN_DWELL_S = 0.06;
@@ -238,7 +238,7 @@ export class Director implements JugglerSession {
     this.startBalls();
   }
 
-  /** Balls in the hands and fed in along the pattern's own virtual past throws (directorStartup). */
+  /** Balls in the hands and fed in along the pattern's own virtual past throws (startup.ts). */
   private startBalls(): void {
     const start = startupPlan(this.plan, this.maxThrow + 2);
     for (const h of start.held) {

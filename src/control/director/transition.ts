@@ -1,8 +1,8 @@
 // Transition throws for the director, from the siteswap library's findTransition (async, sync and
 // mixed): every hand's action on every transition beat -- a throw, a ball put away (remove), or a
 // new ball tossed in and thrown (add).
-import { findTransition } from '../siteswap';
-import type { Hand, Pattern } from '../siteswap/types';
+import { findTransition } from '../../siteswap';
+import type { Hand, Pattern } from '../../siteswap/types';
 
 export interface DirectorTransitionThrow {
   /** Beat offset from the first transition beat. */
