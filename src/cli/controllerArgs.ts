@@ -2,7 +2,7 @@
 // --controller choice, the policies it needs (with the hint when the learned ones are missing), and
 // a session option's problem said in the command's own flag names.
 import { loadReferencePolicies, type PolicyPairResult } from '../control/policyLoader';
-import { UsageError } from './args';
+import { UsageError } from '../args/args';
 import { loadPolicyFolder } from './policyFolder';
 
 export type ControllerName = 'learned' | 'reference';

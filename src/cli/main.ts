@@ -1,7 +1,7 @@
 // CLI entry point: `npm run -s cli -- <command> ...`. Dispatches to src/cli/commands/<command>.ts.
 // Contract (docs/design.md): --json prints one JSON object per line on stdout, human text on stderr;
 // bad arguments exit 2 with a usage message; no stack traces for user errors.
-import { UsageError } from './args';
+import { UsageError } from '../args/args';
 import { guardTerminalOutput } from './terminalText';
 
 interface CommandModule {

@@ -28,6 +28,11 @@ export function jsonLine(value: unknown): string {
   );
 }
 
+/** Writes one JSON object as one line on stdout (the --json contract). */
+export function printJsonLine(value: unknown): void {
+  process.stdout.write(jsonLine(value) + '\n');
+}
+
 /** Passes every string written to `stream` through terminalSafe (bytes go through untouched). */
 export function guardTerminalOutput(stream: NodeJS.WriteStream): void {
   const write = stream.write.bind(stream) as (chunk: unknown, ...rest: unknown[]) => boolean;

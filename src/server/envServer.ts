@@ -1,7 +1,7 @@
 // The env server: `npm run -s env-server -- --env catch --envs 64 [--seed S] [--config JSON]`.
 // Hosts N envs and answers the binary batched protocol of docs/env-server.md on stdin/stdout;
 // stdout carries only frames, diagnostics go to stderr. Exits when stdin closes or on `close`.
-import { parseArgs, UsageError } from '../cli/args';
+import { parseArgs, UsageError } from '../args/args';
 import type { Env } from '../env/types';
 import { lookupEnvKind } from './envRegistry';
 import { LocalEnvBatch } from './envBatch';

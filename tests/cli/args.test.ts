@@ -1,6 +1,6 @@
-// The CLI's argument parser: typed flags, unknown flags refused, removed flags refused with a hint.
+// The argument parser (src/args/args.ts): typed flags; unknown flags refused, removed ones with a hint.
 import { describe, expect, it } from 'vitest';
-import { parseArgs, UsageError } from '../../src/cli/args';
+import { parseArgs, UsageError } from '../../src/args/args';
 import { run as juggle } from '../../src/cli/commands/juggle';
 
 const spec = {

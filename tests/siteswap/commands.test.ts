@@ -1,6 +1,6 @@
 // The notation commands called in-process (no spawn): generate and transition output, usage errors.
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { UsageError } from '../../src/cli/args';
+import { UsageError } from '../../src/args/args';
 import { run as generate } from '../../src/cli/commands/generate';
 import { run as siteswap } from '../../src/cli/commands/siteswap';
 import { run as transition } from '../../src/cli/commands/transition';

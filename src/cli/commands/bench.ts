@@ -1,6 +1,7 @@
 // `cli bench [--json] [--quick]`: speed of the full juggling loop (physics + both policies + director,
 // 7 balls) plus the layers' own benchmarks (physics, notation, env server). Medians throughout.
-import { parseArgs, printJsonLine } from '../args';
+import { parseArgs } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { createJugglerSession } from '../../control/index';
 import type { Policy } from '../../control/policy';
 import { readCpuTimes, stealPercent } from '../cpuSteal';

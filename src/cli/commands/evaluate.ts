@@ -9,7 +9,8 @@ import { PolicyLoadError, type OnnxPolicy } from '../../control/onnxPolicy';
 import { createLearnedPolicy } from '../../control/policyLoader';
 import { createReferencePolicies } from '../../control/reference';
 import type { Policy } from '../../control/policy';
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 
 const USAGE = `usage: npm run -s cli -- evaluate catch|throw [--episodes N] [--seed S] [--json] [--write]
 

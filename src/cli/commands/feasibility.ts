@@ -3,7 +3,8 @@
 // src/control/feasibilityReport.ts), with a progress bar on stderr. `--bench N` times the whole
 // report N times. Exit 0 with a report, 1 invalid / not possible in this body / no policy, 2 bad
 // arguments.
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { renderIssues, parseSiteswap } from '../../siteswap/index';
 import { checkSessionOptions } from '../../control/index';
 import {

@@ -1,6 +1,7 @@
 // `cli generate --balls B --max H --period P [--ground|--excited] [--json]`: lists vanilla async
 // siteswaps, one rotation per pattern by default (see src/siteswap/generate.ts for the meaning).
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { parseSiteswap, searchPatterns } from '../../siteswap/index';
 
 const USAGE = `usage: npm run -s cli -- generate --balls B --max H --period P [--ground|--excited] [--json]

@@ -4,7 +4,8 @@
 // Exit 0 when every ball stayed up, 1 when it dropped, the notation is invalid, the pattern is not
 // possible in this body, no learned policy could be loaded or one failed while juggling (the
 // reference controller then finished its role: policyNotices); 2 for bad arguments.
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
 import { checkSessionOptions, noiseWords, USER_DEFAULT_NOISE_SCALE } from '../../control/index';
 import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';

@@ -1,6 +1,7 @@
 // `cli siteswap [--json] PATTERN...`: validates and describes each pattern (contract: docs/design.md).
 // Exit 0 when all are valid, 1 when any is not; with --json one object per line on stdout.
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import {
   parseSiteswap,
   renderIssues,

@@ -2,7 +2,8 @@
 // the committed file is current (exit 1 with what differs when it is stale). A path that cannot be
 // read or written is one line with the OS's reason, exit 1.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { parseArgs, printJsonLine } from '../args';
+import { parseArgs } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { currentEnvSpec, envSpecText } from '../../env/spec';
 
 const USAGE = `usage: npm run -s cli -- spec [--check] [--out PATH] [--json]

@@ -3,7 +3,7 @@
 // (every throw's release speed within BODY_REACH_MPS) were sustained. The tempo coverage check of
 // the learned policies (docs/RESULTS.md, "Tempo coverage"); like every juggle it has the human
 // execution noise unless given --noise 0, which measures the policies alone.
-import { printJsonLine } from '../args';
+import { printJsonLine } from '../terminalText';
 import { parseSiteswap } from '../../siteswap/index';
 import { BODY_REACH_MPS } from '../../control/director/targets';
 import {

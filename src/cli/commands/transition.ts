@@ -1,6 +1,7 @@
 // `cli transition FROM TO [--json]`: the shortest throws from one pattern (async, sync or mixed) into
 // another, adding or removing balls when the counts differ (src/siteswap/transition.ts).
-import { parseArgs, printJsonLine, UsageError } from '../args';
+import { parseArgs, UsageError } from '../../args/args';
+import { printJsonLine } from '../terminalText';
 import { findTransition, parseSiteswap, renderIssues, type Transition } from '../../siteswap/index';
 
 const USAGE = `usage: npm run -s cli -- transition FROM TO [--max-throw H] [--odd-start] [--json]

@@ -1,5 +1,5 @@
-// A small, strict argument parser for the CLI commands: known flags only, typed values, clear errors.
-import { jsonLine } from './terminalText';
+// A small, strict argument parser for the command-line programs (the CLI's commands, the env server,
+// scripts): known flags only, typed values, clear errors. It imports nothing of ours.
 
 export class UsageError extends Error {
   constructor(
@@ -66,9 +66,4 @@ export function parseArgs(argv: string[], spec: FlagSpec, usage: string): Parsed
     value = undefined;
   }
   return { flags, positional };
-}
-
-/** Writes one JSON object as one line on stdout (the --json contract). */
-export function printJsonLine(value: unknown): void {
-  process.stdout.write(jsonLine(value) + '\n');
 }
