@@ -1,5 +1,5 @@
-// What a policy pair sees in the juggler, for the diagnoses of docs/RESULTS.md ("Catches trained
-// for the human noise"). Two reports, without noise (the perfect machine):
+// What a policy pair sees in the juggler, for the diagnoses of
+// docs/experiments/2026-12-17-catch-noise.md. Two reports, without noise (the perfect machine):
 //   starts  the first throw observation of each throw whose wanted vertical release speed is at
 //           least --min-want-vy m/s (so: the 9s of 9111 with 8), as 5th/50th/95th percentiles
 //           of the palm (arm frame), its velocity, the hand angle, the wrist's speed and the
