@@ -1,7 +1,7 @@
 // The JugglerSession facade: what entry points (CLI juggle, web app, embed) drive.
 // It owns the world, the director and the two policies; the director implements it.
 import type { SceneSnapshot } from '../sim/snapshot';
-import type { Pattern } from '../siteswap/types';
+import type { Hand, Pattern } from '../siteswap/types';
 import type { BeatClock } from './director/clock';
 import type { PolicyRole } from './policy';
 
@@ -58,7 +58,7 @@ export interface SessionStats {
 export interface SessionEvent {
   timeS: number;
   kind: 'throw' | 'catch' | 'drop' | 'pattern' | 'ball-added' | 'ball-removed' | 'error' | 'notice';
-  hand?: 0 | 1;
+  hand?: Hand;
   ball?: number;
   value?: number;
   /** For a 'notice': the role whose policy the reference controller took over. */

@@ -1,7 +1,7 @@
 // The evaluator: juggles one or more patterns headless (each for a while, switching between them
 // with transition throws), then gives the verdict with reasons. Used by `cli juggle` and the tests.
 import { parseSiteswap } from '../siteswap';
-import type { Pattern } from '../siteswap/types';
+import type { Hand, Pattern } from '../siteswap/types';
 import { defaultJugglerDef, type JugglerDef } from '../sim';
 import { createJugglerSession } from './index';
 import { createDirectorNotation } from './director/notation';
@@ -126,7 +126,7 @@ export function speedChecks(
 ): SpeedCheck[] {
   const notation = createDirectorNotation(options);
   const byValue = new Map<number, number>();
-  const point = (arm: 0 | 1, p: { x: number; y: number }): [number, number] => {
+  const point = (arm: Hand, p: { x: number; y: number }): [number, number] => {
     const sign = arm === 0 ? 1 : -1;
     return [-sign * def.shoulderHalfWidthM + sign * p.x, def.shoulderHeightM + p.y];
   };

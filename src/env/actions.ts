@@ -1,8 +1,9 @@
 // The ONE place where normalised actions in [-1, 1] become joint targets (and back).
 // Action k is joint k's anatomical target: -1 = its lower limit − def.targetMarginRad,
 // +1 = its upper limit + def.targetMarginRad (the joint's own limit still stops it).
-import { JOINT_COUNT, type ArmId, type JugglerDef } from '../sim/def';
+import { JOINT_COUNT, type JugglerDef } from '../sim/def';
 import type { JugglerWorld } from '../sim/world';
+import type { Hand } from '../siteswap/types';
 import type { SpaceSpec } from './types';
 
 export const ACTION_SIZE = JOINT_COUNT;
@@ -56,7 +57,7 @@ const scratchTargets = new Float64Array(JOINT_COUNT);
  */
 export function applyAction(
   world: JugglerWorld,
-  arm: ArmId,
+  arm: Hand,
   action: ArrayLike<number>,
   offset = 0,
 ): void {

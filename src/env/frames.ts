@@ -1,17 +1,17 @@
 // The ARM FRAME of observations: shoulder-relative metres, x medial (toward the body midline),
 // y up. The left arm's frame is the mirror image of the right's, so one policy serves both arms.
-import type { ArmId } from '../sim/def';
 import type { JugglerWorld } from '../sim/world';
+import type { Hand } from '../siteswap/types';
 
 /** +1 for the right arm (medial = world +x), -1 for the left arm (medial = world -x). */
-export function medialSign(arm: ArmId): number {
+export function medialSign(arm: Hand): number {
   return arm === 0 ? 1 : -1;
 }
 
 /** World point → arm frame, into out[0..1]. */
 export function worldPointToArm(
   world: JugglerWorld,
-  arm: ArmId,
+  arm: Hand,
   x: number,
   y: number,
   out: Float64Array | Float32Array,
@@ -24,7 +24,7 @@ export function worldPointToArm(
 /** Arm-frame point → world, into out[0..1]. */
 export function armPointToWorld(
   world: JugglerWorld,
-  arm: ArmId,
+  arm: Hand,
   x: number,
   y: number,
   out: Float64Array | Float32Array,
@@ -35,6 +35,6 @@ export function armPointToWorld(
 }
 
 /** A world velocity or acceleration x-component in the arm frame (y is unchanged). */
-export function worldXToArm(arm: ArmId, vx: number): number {
+export function worldXToArm(arm: Hand, vx: number): number {
   return medialSign(arm) * vx;
 }

@@ -1,7 +1,8 @@
 // Observation builders shared by the envs and the director: identical vectors in training and in
 // the two-arm juggle. All quantities in the ARM FRAME (src/env/frames.ts), SI units, clipped.
-import { JOINT_COUNT, type ArmId, type JugglerDef } from '../sim/def';
+import { JOINT_COUNT, type JugglerDef } from '../sim/def';
 import type { JugglerWorld } from '../sim/world';
+import type { Hand } from '../siteswap/types';
 import { medialSign } from './frames';
 import type { SpaceSpec } from './types';
 
@@ -58,7 +59,7 @@ function boundsFor(def: JugglerDef): { catch: SpaceSpec; throw: SpaceSpec } {
 }
 
 /** Writes the common head (hand, ball, q, ω) of an observation into out[0..13]. */
-function writeCommon(world: JugglerWorld, arm: ArmId, ballId: number, out: Float32Array): void {
+function writeCommon(world: JugglerWorld, arm: Hand, ballId: number, out: Float32Array): void {
   const s = medialSign(arm);
   const sh = world.getShoulder(arm);
   world.getHandPosition(arm, scratch);
@@ -97,7 +98,7 @@ function clip(out: Float32Array, space: SpaceSpec): void {
  */
 export function buildCatchObservation(
   world: JugglerWorld,
-  arm: ArmId,
+  arm: Hand,
   ballId: number,
   out: Float32Array,
 ): void {
@@ -113,7 +114,7 @@ export function buildCatchObservation(
  */
 export function buildThrowObservation(
   world: JugglerWorld,
-  arm: ArmId,
+  arm: Hand,
   ballId: number,
   timeLeftS: number,
   wantedVelocityMps: ArrayLike<number>,

@@ -2,11 +2,12 @@
 // Incoming balls thrown by either hand (values 1-11, hand periods 0.4-0.6 s, dwell ~0.7, noise,
 // wind); throws of values 1-11 to the same or the other hand from post-catch arm states.
 import { airTimeS, ballisticVelocity } from '../sim/ballistics';
-import type { ArmId, ArmPoint, JugglerDef } from '../sim/def';
+import type { ArmPoint, JugglerDef } from '../sim/def';
 import { armLengths, jointSpeedsForPalmVelocity, solvePalmIk } from '../sim/kinematics';
 import { NEUTRAL_HAND_ANGLE_RAD } from '../sim/pose';
 import { uniform, type Rng } from '../sim/random';
 import { cappedNormal, MAX_NOISE_SCALE, noisyReleaseVelocity } from '../sim/releaseNoise';
+import type { Hand } from '../siteswap/types';
 
 export interface TaskDistribution {
   /** Throw values to draw from (beats); a 1 is a quick hand-to-hand pass, a 2 a low same-hand toss. */
@@ -219,11 +220,7 @@ function pickValue(rng: Rng, t: TaskDistribution): number {
 }
 
 /** A def point of `arm` in world coordinates (same rule as JugglerWorld.nominal*Point). */
-export function armPointInWorld(
-  def: JugglerDef,
-  arm: ArmId,
-  p: ArmPoint,
-): { x: number; y: number } {
+export function armPointInWorld(def: JugglerDef, arm: Hand, p: ArmPoint): { x: number; y: number } {
   const sign = arm === 0 ? 1 : -1;
   return { x: -sign * def.shoulderHalfWidthM + sign * p.x, y: def.shoulderHeightM + p.y };
 }
@@ -295,7 +292,7 @@ export function sampleArmState(
 export interface CatchTask {
   rhythm: ThrowRhythm;
   /** The hand that threw the incoming ball: 0 = this (right) hand for even values, 1 = other. */
-  fromArm: ArmId;
+  fromArm: Hand;
   windMps2: number;
   /** Ball state at the episode start, world frame. */
   ball: { x: number; y: number; vx: number; vy: number };
@@ -307,7 +304,7 @@ export interface CatchTask {
 /** Samples an incoming ball for the right arm and the post-throw arm state it meets. */
 export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution): CatchTask {
   const rhythm = sampleRhythm(rng, t, def.gravityMps2);
-  const fromArm: ArmId = rhythm.value % 2 === 1 ? 1 : 0;
+  const fromArm: Hand = rhythm.value % 2 === 1 ? 1 : 0;
   const wind = rng() < t.windProbability ? uniform(rng, -t.maxWindMps2, t.maxWindMps2) : 0;
   const comp = uniform(rng, t.windCompensation[0], t.windCompensation[1]);
   const release = armPointInWorld(def, fromArm, def.throwPoint);
@@ -378,7 +375,7 @@ export function sampleCatchTask(rng: Rng, def: JugglerDef, t: TaskDistribution):
 export interface ThrowTask {
   rhythm: ThrowRhythm;
   /** Destination hand: the other (1) for odd values, this one (0) for even ones. */
-  toArm: ArmId;
+  toArm: Hand;
   /** Seconds until the automatic release. */
   timeLeftS: number;
   /** Wanted release velocity, world frame, m/s (thesis eq. 2.2-2.3 toward the catch point). */
@@ -411,7 +408,7 @@ function wholeStepsLeftS(leftS: number, controlDtS: number): number {
 
 export function sampleThrowTask(rng: Rng, def: JugglerDef, t: TaskDistribution): ThrowTask {
   const rhythm = sampleRhythm(rng, t, def.gravityMps2);
-  const toArm: ArmId = rhythm.value % 2 === 1 ? 1 : 0;
+  const toArm: Hand = rhythm.value % 2 === 1 ? 1 : 0;
   const release = armPointInWorld(def, 0, def.throwPoint);
   const dest = armPointInWorld(def, toArm, def.catchPoint);
   // Only drawn when enabled, so that the default distribution's episodes stay as they were.

@@ -1,9 +1,6 @@
 // JugglerDef: every physical parameter of the simulated juggler, with units and sources.
 // `defaultJugglerDef()` is a 1.75 m, 75 kg adult; docs/physics.md explains each source.
 
-/** Arm index: 0 = right arm, 1 = left arm (same numbering as siteswap `Hand`). */
-export type ArmId = 0 | 1;
-
 /** Joint order inside every per-joint array: shoulder, elbow, wrist. */
 export const JOINT_NAMES = ['shoulder', 'elbow', 'wrist'] as const;
 export const JOINT_COUNT = 3;

@@ -1,7 +1,7 @@
 // Public API of the physics layer (src/sim): the juggler's def, the planck world, kinematics,
 // events and the render snapshot. Other layers import from here, not from the files behind it.
 
-/** Physical parameters (units, sources): `JugglerDef`, `defaultJugglerDef()`, joint/arm ids. */
+/** Physical parameters (units, sources): `JugglerDef`, `defaultJugglerDef()`, joint ids. */
 export {
   defaultJugglerDef,
   validateJugglerDef,
@@ -10,7 +10,6 @@ export {
   MAX_SHOULDER_TORQUE_NM,
   MAX_ELBOW_TORQUE_NM,
   MAX_WRIST_TORQUE_NM,
-  type ArmId,
   type ArmPoint,
   type JointDef,
   type JugglerDef,

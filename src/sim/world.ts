@@ -1,7 +1,8 @@
 // JugglerWorld: the planck world of a fixed torso with two mirrored 3-link arms, plus the balls.
 // Fixed 10 ms control step; joint motors as implicit servos; catches/releases between steps.
 import { World, Vec2, RevoluteJoint, type Body } from 'planck';
-import { JOINT_COUNT, validateJugglerDef, type ArmId, type JugglerDef } from './def';
+import type { Hand } from '../siteswap/types';
+import { JOINT_COUNT, validateJugglerDef, type JugglerDef } from './def';
 import type { WorldEvent } from './events';
 import { armLengths, type ArmLengths } from './kinematics';
 import {
@@ -27,7 +28,7 @@ const ANGULAR_SPEED_FAULT_RAD_PER_S = 400;
 const NO_EVENTS: readonly WorldEvent[] = Object.freeze([]);
 
 interface ArmState {
-  id: ArmId;
+  id: Hand;
   /** +1 right arm, -1 left arm: world x and planck angles are anatomical ones times this. */
   sign: number;
   shoulderX: number;
@@ -45,8 +46,8 @@ interface ArmState {
 /** The simulated juggler and its balls. Create with `createWorld`. */
 export class JugglerWorld {
   readonly def: JugglerDef;
-  /** Arms present, indexed by ArmId (`arms[1]` is undefined in a right-arm-only world). */
-  readonly armIds: readonly ArmId[];
+  /** Arms present, indexed by hand (`arms[1]` is undefined in a right-arm-only world). */
+  readonly armIds: readonly Hand[];
   private readonly world: World;
   private readonly arms: (ArmState | undefined)[] = [undefined, undefined];
   private time = 0;
@@ -95,7 +96,7 @@ export class JugglerWorld {
     for (const id of this.armIds) this.setArmState(id, [0, 0, 0], [0, 0, 0]);
   }
 
-  private createArm(id: ArmId, torso: Body): ArmState {
+  private createArm(id: Hand, torso: Body): ArmState {
     const def = this.def;
     const sign = id === 0 ? 1 : -1;
     const shoulderX = -sign * def.shoulderHalfWidthM;
@@ -159,7 +160,7 @@ export class JugglerWorld {
     };
   }
 
-  private arm(id: ArmId): ArmState {
+  private arm(id: Hand): ArmState {
     const a = this.arms[id];
     if (!a)
       throw new Error(`arm ${id} does not exist in this world (arms: ${this.armIds.join(',')})`);
@@ -235,7 +236,7 @@ export class JugglerWorld {
    * Sets an arm's anatomical target joint angles (rad), clamped to the joint limits widened by
    * def.targetMarginRad (a NaN target holds the joint where it is).
    */
-  setJointTargets(arm: ArmId, targetsRad: ArrayLike<number>): void {
+  setJointTargets(arm: Hand, targetsRad: ArrayLike<number>): void {
     const a = this.arm(arm);
     const m = this.def.targetMarginRad;
     for (let k = 0; k < JOINT_COUNT; k++) {
@@ -248,25 +249,25 @@ export class JugglerWorld {
   }
 
   /** The arm's current anatomical targets (rad) into out[0..2]. */
-  getJointTargets(arm: ArmId, out: Float64Array | Float32Array): void {
+  getJointTargets(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     for (let k = 0; k < JOINT_COUNT; k++) out[k] = a.targets[k];
   }
 
   /** Anatomical joint angles (rad) into out[0..2]. */
-  getJointAngles(arm: ArmId, out: Float64Array | Float32Array): void {
+  getJointAngles(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     for (let k = 0; k < JOINT_COUNT; k++) out[k] = a.sign * a.joints[k].getJointAngle();
   }
 
   /** Anatomical joint speeds (rad/s) into out[0..2]. */
-  getJointSpeeds(arm: ArmId, out: Float64Array | Float32Array): void {
+  getJointSpeeds(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     for (let k = 0; k < JOINT_COUNT; k++) out[k] = a.sign * a.joints[k].getJointSpeed();
   }
 
   /** Anatomical motor torques (N·m) of the last sub-step into out[0..2]; |τ| <= the joint's limit. */
-  getJointTorques(arm: ArmId, out: Float64Array | Float32Array): void {
+  getJointTorques(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     const invH = this.def.substeps / this.def.controlDtS;
     for (let k = 0; k < JOINT_COUNT; k++) out[k] = a.sign * a.joints[k].getMotorTorque(invH);
@@ -277,7 +278,7 @@ export class JugglerWorld {
    * kinematics: the rigid arm's palm (planck's soft joints drift by millimetres, and their
    * linear velocities by up to ~1 m/s at 30 rad/s; the joint coordinates are the reliable state).
    */
-  getHandPosition(arm: ArmId, out: Float64Array | Float32Array): void {
+  getHandPosition(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     const L = this.lengths;
     const a1 = a.sign * a.joints[0].getJointAngle();
@@ -290,7 +291,7 @@ export class JugglerWorld {
   }
 
   /** Palm velocity in the world frame (m/s) into out[0..1]: J(q)·q̇ (see getHandPosition). */
-  getHandVelocity(arm: ArmId, out: Float64Array | Float32Array): void {
+  getHandVelocity(arm: Hand, out: Float64Array | Float32Array): void {
     const a = this.arm(arm);
     const L = this.lengths;
     const s = a.sign;
@@ -309,13 +310,13 @@ export class JugglerWorld {
   }
 
   /** Shoulder joint centre in the world frame (m). */
-  getShoulder(arm: ArmId): { x: number; y: number } {
+  getShoulder(arm: Hand): { x: number; y: number } {
     const a = this.arm(arm);
     return { x: a.shoulderX, y: a.shoulderY };
   }
 
   /** The def's nominal catch point of an arm, in the world frame (m). */
-  nominalCatchPoint(arm: ArmId): { x: number; y: number } {
+  nominalCatchPoint(arm: Hand): { x: number; y: number } {
     const a = this.arm(arm);
     return {
       x: a.shoulderX + a.sign * this.def.catchPoint.x,
@@ -324,7 +325,7 @@ export class JugglerWorld {
   }
 
   /** The def's nominal release point of an arm, in the world frame (m). */
-  nominalThrowPoint(arm: ArmId): { x: number; y: number } {
+  nominalThrowPoint(arm: Hand): { x: number; y: number } {
     const a = this.arm(arm);
     return {
       x: a.shoulderX + a.sign * this.def.throwPoint.x,
@@ -336,7 +337,7 @@ export class JugglerWorld {
    * Poses an arm directly (resets, tests): anatomical angles (rad, clamped to limits) and joint
    * speeds (rad/s). Targets are set to the angles. A held ball moves with the hand.
    */
-  setArmState(arm: ArmId, anglesRad: ArrayLike<number>, speedsRadPerS: ArrayLike<number>): void {
+  setArmState(arm: Hand, anglesRad: ArrayLike<number>, speedsRadPerS: ArrayLike<number>): void {
     const a = this.arm(arm);
     let px = a.shoulderX;
     let py = a.shoulderY;
@@ -405,7 +406,7 @@ export class JugglerWorld {
   }
 
   /** A new ball held in an arm's (empty) hand. Returns its id. */
-  addBallInHand(arm: ArmId): number {
+  addBallInHand(arm: Hand): number {
     const a = this.arm(arm);
     if (a.heldBall >= 0) throw new Error(`arm ${arm} already holds ball ${a.heldBall}`);
     const id = this.newBallSlot();
@@ -451,16 +452,16 @@ export class JugglerWorld {
   }
 
   /** The ball an arm holds, or -1. */
-  getHeldBall(arm: ArmId): number {
+  getHeldBall(arm: Hand): number {
     return this.arm(arm).heldBall;
   }
 
   /** In catch mode an EMPTY hand catches the first free ball that passes within catchRadiusM. */
-  setCatchMode(arm: ArmId, on: boolean): void {
+  setCatchMode(arm: Hand, on: boolean): void {
     this.arm(arm).catchMode = on;
   }
 
-  getCatchMode(arm: ArmId): boolean {
+  getCatchMode(arm: Hand): boolean {
     return this.arm(arm).catchMode;
   }
 
@@ -468,7 +469,7 @@ export class JugglerWorld {
    * Releases the arm's ball now with the palm's velocity; records a 'release' event.
    * Returns the ball id, or -1 when the hand is empty.
    */
-  releaseBall(arm: ArmId): number {
+  releaseBall(arm: Hand): number {
     const a = this.arm(arm);
     const id = a.heldBall;
     if (id < 0) return -1;

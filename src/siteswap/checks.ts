@@ -2,7 +2,7 @@
 // per beat and hand (each hand must catch exactly as many balls as it throws on each beat).
 import type { Layout, ThrowEvent } from './layout';
 import { makeIssue } from './messages';
-import type { SiteswapIssue } from './types';
+import type { Hand, SiteswapIssue } from './types';
 
 /** Throw values summed over one period (the numerator of the average theorem). */
 export function valueSum(layout: Layout): number {
@@ -81,7 +81,7 @@ export function checkLandings(layout: Layout, input: string): SiteswapIssue[] {
     const landing = landed[slot];
     if (landing === n) continue;
     const beat = slot >> 1;
-    const hand = (slot & 1) as 0 | 1;
+    const hand = (slot & 1) as Hand;
     const group = layout.groups[beat][hand];
     if (landing > n) {
       if (!landingLists) landingLists = landingsBySlot(events, cycle);

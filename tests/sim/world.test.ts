@@ -12,10 +12,11 @@ import {
   validateJugglerDef,
   type WorldEvent,
 } from '../../src/sim';
+import type { Hand } from '../../src/siteswap/types';
 
 const def = defaultJugglerDef();
 
-function handPos(w: ReturnType<typeof createWorld>, arm: 0 | 1): [number, number] {
+function handPos(w: ReturnType<typeof createWorld>, arm: Hand): [number, number] {
   const out = new Float64Array(2);
   w.getHandPosition(arm, out);
   return [out[0], out[1]];
