@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import sys
 import time
 from dataclasses import asdict, dataclass, field, replace
@@ -372,7 +373,8 @@ class Monitor(BaseCallback):
         # A copy of the live weights: the actor's own candidate (the averages are loaded into the
         # actor in turn, which would change a plain state_dict), and what it gets back after them.
         live = {k: v.clone() for k, v in actor.state_dict().items()}
-        candidates = [(m["score"], "actor", live)]
+        # The untrained actor is where the curve starts, never an export.
+        candidates = [(m["score"], "actor", live)] if update_count(self.model) > 0 else []
         for decay, ema in self.emas.items():
             name = "average" if decay == self.s.actor_average else f"average_{decay:g}"
             # Same columns in every row: before the first update there is no average yet (NaN).
@@ -389,10 +391,11 @@ class Monitor(BaseCallback):
             if new:
                 w.writeheader()
             w.writerow(row)
-        score, which, state = max(candidates, key=lambda c: c[0])
-        if self.best is None or score > self.best["score"]:
-            self.best = row | {"score": score, "exported": which}
-            self.best_state = {k: v.clone() for k, v in state.items()}
+        if candidates:
+            score, which, state = max(candidates, key=lambda c: c[0])
+            if self.best is None or score > self.best["score"]:
+                self.best = row | {"score": score, "exported": which}
+                self.best_state = {k: v.clone() for k, v in state.items()}
         shown = {k: f"{v:.4f}" for k, v in row.items() if k in m or k.startswith("average_")}
         shown = {k: v for k, v in shown.items() if not k.endswith("score")}
         self.bar.set_postfix(shown)
@@ -477,7 +480,11 @@ def train(s: RLSettings) -> dict:
             print("\ninterrupted: exporting the best actor so far", flush=True)
         wall = monitor.wall()
         reference_queries = env.reference_queries + validator.server.reference_queries
-        assert monitor.best_state is not None
+        if monitor.best_state is None:
+            raise ValueError(
+                f"the run ended after {int(model.num_timesteps)} env steps and {wall:.0f} s, before its first"
+                " update: nothing exported (raise --steps or --minutes)"
+            )
         model.actor.load_state_dict(monitor.best_state)
         meta = {
             "algorithm": s.algo.upper(),
@@ -518,14 +525,97 @@ def train(s: RLSettings) -> dict:
     return summary
 
 
+# numpy and torch take seeds below 2**32.
+MAX_SEED = 2**32 - 1
+MAX_EVAL_EPISODES = 10_000
+
+
+def settings_problem(s: RLSettings) -> str | None:
+    """The first setting that cannot train (one line naming its flag and the range), or None."""
+
+    def bad(flag: str, value, want: str) -> str:
+        shown = f"{value:g}" if isinstance(value, float) else value
+        return f"--{flag} {shown}: must be {want}"
+
+    def real(x) -> bool:
+        return isinstance(x, (int, float)) and math.isfinite(x)
+
+    for flag, seed in (("seed", s.seed), ("weights-seed", s.weights_seed)):
+        if seed is not None and not 0 <= seed <= MAX_SEED:
+            return bad(flag, seed, f"an integer within 0-{MAX_SEED}")
+    if s.steps <= s.learning_starts:
+        return bad("steps", s.steps, f"more than --learning-starts ({s.learning_starts}), or no update would be made")
+    if s.learning_starts < 0:
+        return bad("learning-starts", s.learning_starts, "0 or more")
+    if not (real(s.minutes) and s.minutes > 0):
+        return bad("minutes", s.minutes, "a positive number of minutes (the wall-clock cap)")
+    if not 1 <= s.num_envs <= 256:
+        return bad("envs", s.num_envs, "within 1-256")
+    if not s.net_arch or min(s.net_arch) < 1:
+        return bad("net-arch", " ".join(map(str, s.net_arch)) or "(none)", "one or more layer widths of at least 1")
+    for flag, lr in (("actor-lr", s.actor_lr), ("critic-lr", s.critic_lr)):
+        if not (real(lr) and 0 < lr <= 1):
+            return bad(flag, lr, "a learning rate within (0, 1]")
+    if not (real(s.lr_final) and 0 <= s.lr_final <= 1):
+        return bad("lr-final", s.lr_final, "within 0-1")
+    if not (real(s.gamma) and 0 < s.gamma <= 1):
+        return bad("gamma", s.gamma, "a discount within (0, 1]")
+    if not (real(s.tau) and 0 < s.tau <= 1):
+        return bad("tau", s.tau, "within (0, 1]")
+    for flag, n in (("n-steps", s.n_steps), ("updates-per-step", s.updates_per_step), ("policy-delay", s.policy_delay)):
+        if n < 1:
+            return bad(flag, n, "1 or more")
+    if s.batch_size < 1:
+        return bad("batch-size", s.batch_size, "1 or more")
+    if s.buffer_size < s.batch_size:
+        return bad("buffer-size", s.buffer_size, f"at least --batch-size ({s.batch_size})")
+    for flag, x in (
+        ("target-noise", s.target_noise),
+        ("target-noise-clip", s.target_noise_clip),
+        ("noise-start", s.noise_start),
+        ("noise-end", s.noise_end),
+    ):
+        if not (real(x) and 0 <= x <= 10):
+            return bad(flag, x, "within 0-10 (normalised action units)")
+    if s.noise_decay_steps < 1:
+        return bad("noise-decay-steps", s.noise_decay_steps, "1 or more")
+    for flag, d in (("actor-average", s.actor_average), *(("more-averages", d) for d in s.more_averages)):
+        if not (real(d) and 0 <= d < 1):
+            return bad(flag, d, "a decay within [0, 1) (0: off)")
+    if s.eval_every < 1:
+        return bad("eval-every", s.eval_every, "1 or more env steps")
+    if not 1 <= s.eval_episodes <= MAX_EVAL_EPISODES:
+        return bad("eval-episodes", s.eval_episodes, f"within 1-{MAX_EVAL_EPISODES}")
+    if s.later_from_steps < 0:
+        return bad("later-from-steps", s.later_from_steps, "0 or more env steps")
+    weights = [("rewards", s.rewards)]
+    try:
+        env_config(s)
+        if s.later_rewards:
+            weights.append(("later-rewards", json_object(s.later_rewards, "--later-rewards")))
+        if s.has_later:
+            env_config(s, later=True)
+    except ValueError as err:
+        return str(err)
+    for flag, w in weights:
+        for key, value in w.items():
+            if not real(value):
+                return f"--{flag} {key} {value}: a reward weight must be a finite number"
+    return None
+
+
 def parse(argv: list[str]) -> RLSettings:
+    """The settings of a command line, refused (exit 2, one line) when they cannot train."""
     if not argv or argv[0] not in RECIPES:
         raise SystemExit(f"usage: python -m cascade_train.rl {'|'.join(RECIPES)} [--help] [OPTIONS]")
     task = argv[0]
     s = tyro.cli(RLSettings, default=RECIPES[task], args=argv[1:], prog=f"python -m cascade_train.rl {task}")
-    if not 0.0 <= s.lr_final <= 1.0:
-        raise SystemExit(f"python -m cascade_train.rl: --lr-final must be within 0-1, not {s.lr_final}")
-    return replace(s, task=task)
+    s = replace(s, task=task)
+    problem = settings_problem(s)
+    if problem is not None:
+        print(f"python -m cascade_train.rl {task}: {problem}", file=sys.stderr)
+        raise SystemExit(2)
+    return s
 
 
 def main(argv: list[str] | None = None) -> int:

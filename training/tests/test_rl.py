@@ -97,7 +97,7 @@ def test_reference_requests_are_refused():
 
 
 def test_unknown_reward_key_stops_with_one_line(capsys):
-    code = rl.main(["catch", "--rewards", "heigth", "1", "--steps", "100", "--no-progress"])
+    code = rl.main(["catch", "--rewards", "heigth", "1", "--steps", "100", "--learning-starts", "32", "--no-progress"])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1
     assert len(err) == 1 and "rewards.heigth is not a reward weight" in err[0], err
@@ -115,7 +115,17 @@ def test_stale_spec_and_dead_server_stop_with_one_line_and_leave_policies(monkey
     before = policies_snapshot()
     real = spec.committed_entry
     monkeypatch.setattr(spec, "committed_entry", lambda env: {**real(env), "hash": "0" * 64})
-    args = ["catch", "--steps", "100", "--no-progress", "--install", "--run-dir", str(tmp_path / "a")]
+    args = [
+        "catch",
+        "--steps",
+        "100",
+        "--learning-starts",
+        "32",
+        "--no-progress",
+        "--install",
+        "--run-dir",
+        str(tmp_path / "a"),
+    ]
     assert rl.main(args) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "policies/env-spec.json has hash 000" in err[0], err
@@ -231,3 +241,44 @@ def test_later_rewards_change_the_later_training_envs_only():
     assert rl.parse(rl.reproduce_args(changed)) == changed
     with pytest.raises(ValueError, match="--later-rewards must be a JSON object"):
         rl.env_config(rl.replace(s, later_rewards="[1]"), later=True)
+
+
+@pytest.mark.parametrize(
+    ("args", "flag"),
+    [
+        (["--steps", "-1"], "--steps -1"),
+        (["--steps", "0"], "--steps 0"),
+        (["--steps", "10000"], "--steps 10000"),  # not past --learning-starts: no update
+        (["--minutes", "-1"], "--minutes -1"),
+        (["--minutes", "nan"], "--minutes nan"),
+        (["--actor-lr", "-1"], "--actor-lr -1"),
+        (["--actor-lr", "nan"], "--actor-lr nan"),
+        (["--batch-size", "0"], "--batch-size 0"),
+        (["--net-arch", "0"], "--net-arch 0"),
+        (["--gamma", "2"], "--gamma 2"),
+        (["--tau", "nan"], "--tau nan"),
+        (["--eval-episodes", "0"], "--eval-episodes 0"),
+        (["--seed", "-3"], "--seed -3"),
+        (["--seed", str(2**40)], f"--seed {2**40}"),
+        (["--rewards", "catch", "nan"], "--rewards catch nan"),
+        (["--later-rewards", '{"handover": "x"}'], "--later-rewards handover x"),
+        (["--later-from-steps", "-5"], "--later-from-steps -5"),
+        (["--lr-final", "2"], "--lr-final 2"),
+    ],
+)
+def test_settings_that_cannot_train_are_refused_before_anything_starts(args, flag, capsys, tmp_path):
+    run_dir = tmp_path / "run"
+    with pytest.raises(SystemExit) as stop:
+        rl.main(["catch", *args, "--run-dir", str(run_dir), "--no-progress"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"python -m cascade_train.rl catch: {flag}:"), err
+    assert not run_dir.exists()
+
+
+def test_a_run_cut_before_its_first_update_exports_nothing(tmp_path, capsys):
+    run_dir = tmp_path / "rl-test-reach-td3-s0"
+    s = tiny_run(run_dir, steps=2_000, learning_starts=1_000, minutes=1e-9)
+    with pytest.raises(ValueError, match="before its first update: nothing exported"):
+        rl.train(s)
+    assert not (run_dir / "export").exists()
