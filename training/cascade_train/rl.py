@@ -135,17 +135,14 @@ class RLSettings:
 # thesis weights, holding still scores better than doing the task, see docs/training.md).
 RECIPE_REWARDS: dict[str, dict[str, float]] = {
     # catch: −1 for a miss; on a catch −|Δy|·(1 + 10) and −0.5·d/(1 + d), d how far the arm ends
-    # outside the throw env's starts (src/env/handover.ts: the throw takes the arm from there;
-    # without it the learned catch ended turned and spinning, and 66 of the 1095 sweep patterns
-    # dropped a 9 thrown from there, against 10 with it); shaping −0.2·|palm − crossing| (m) per step.
+    # outside the throw env's starts (src/env/handover.ts), so that the throw gets the arm where it
+    # trained (docs/experiments/2026-12-16-catch-handover.md); shaping −0.2·|palm − crossing| (m) per step.
     "catch": {"effort": 0.0, "catch": 1.0, "height": 10.0, "intercept": 0.2, "handover": 0.5},
     # throw: at release −3·ln(1 + a/0.02), a the AIMED relative velocity error (against the velocity
     # that lands on the catch point from where the ball was actually released), and
     # −ln(1 + d/0.02 m), d the distance from the throw point (the catch that follows starts from
-    # it). Measured before the aimed error (docs/RESULTS.md, "Reinforcement learning"): with the
-    # error against v̄ from the throw point, the thesis's −9·d² releases 8 cm off and a 1 released
-    # that low never rises to the catch height; logPosition 1 with logVelocity 3 gave 0.043 and
-    # 4.9 cm after 600k steps (13 of 15 target patterns): velocity and position pulled apart.
+    # it); against v̄ from the throw point, velocity and position pulled apart
+    # (docs/experiments/2026-12-15-results-archive.md).
     "throw": {"effort": 0.0, "velocity": 0.0, "position": 0.0, "logAimedVelocity": 3.0, "logPosition": 1.0},
     "test-reach": {},
 }
@@ -156,15 +153,12 @@ RECIPE_REWARDS: dict[str, dict[str, float]] = {
 APP_TEMPO: dict[str, Any] = {"handPeriodS": [0.3, 1.0], "dwellRatio": [0.3, 0.9], "maxThrowSpeedMps": 14.1}
 
 RECIPES: dict[str, RLSettings] = {
-    # The catch learns the wind of the app's range (±3 m/s², more often than the env's default), the
-    # longer wait for a ball at the app's slow tempos (up to 0.75 s from its own throw), and a palm
-    # still moving sideways from its own throw into a wind of up to ±5 m/s² (the throw aims into the
-    # wind; without it the hand that had just thrown missed the next ball, docs/RESULTS.md).
-    # From step 100 000 on (the first steps, which decide a run, stay those of the catch trained
-    # without noise) its incoming balls carry the juggler's human release noise, are aimed fully
-    # into their wind as the juggler's throws are, wind blows in 80 % of the episodes, and the
-    # handover weighs 0.75: with the noise alone the catch either missed balls in wind or left the
-    # 9 after a 1 too little time (docs/RESULTS.md, "Catches trained for the human noise").
+    # The catch learns the app's wind (±3 m/s²) and slow tempos (a wait of up to 0.75 s), and a palm
+    # moving from its own throw into a wind, which the next catch starts from
+    # (docs/experiments/2026-12-16-catch-handover.md). From step 100 000 (the first steps decide a
+    # run) its balls carry the human release noise, aimed fully into their wind, wind in 80 % of the
+    # episodes and handover 0.75: the mix that kept both the wind and the 1s
+    # (docs/experiments/2026-12-17-catch-noise.md).
     "catch": RLSettings(
         task="catch",
         task_config=json.dumps(
@@ -174,19 +168,10 @@ RECIPES: dict[str, RLSettings] = {
         later_rewards=json.dumps({"handover": 0.75}),
         later_from_steps=100_000,
     ),
-    # The throw: the env's own tasks (no wind, the env's tempo and starts). Tried on top of it and
-    # measured worse on the default tasks and in the juggle (docs/RESULTS.md, "Reinforcement
-    # learning"): wind-aimed wanted velocities; the app's tempo range with the wide post-catch
-    # starts (task fields throwStart*) and wind at once; the wide starts in half of the episodes.
-    # Also measured worse within the budget: 128/128 and 400/300 networks, `features="release"`,
-    # the high values drawn more often, 10-step returns, half or twice the updates per transition,
-    # 10 % or 20 % of the throws aimed into a wind (which still missed the 7s in a 2 m/s² wind);
-    # throws trained on the high values alone are no more precise at them. Slower target
-    # networks (--tau 0.002) gave seed 0 better wind and tempo but a worse sweep, and seeds 1-2 no
-    # better than the recipe's: the seed, not tau, decides a run within its first 100k steps.
-    # So the wind-aimed throws (20 %, within ±2.5 m/s²: the 7s of a 2 m/s² wind) come after the
-    # first 200k steps, which stay those of the env's own tasks: DDPG seed 0 keeps its start
-    # (aimed error 0.0123, against 0.025 with the same tasks from the first step).
+    # The throw: the env's own tasks; every change tried on top measured worse within the budget
+    # (docs/experiments/2026-12-16-throw-precision.md). The wind-aimed throws (20 %, ±2.5 m/s²: the
+    # 7s of a 2 m/s² wind) come after the first 200k steps, which decide a run, so that DDPG seed 0
+    # keeps its start (docs/experiments/2026-12-16-throw-seeds.md).
     "throw": RLSettings(
         task="throw",
         algo="ddpg",
