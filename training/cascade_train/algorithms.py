@@ -5,6 +5,8 @@ layers taken from the env spec bounds (part of the exported graph).
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import torch as th
 from gymnasium import spaces
@@ -58,11 +60,23 @@ class ReleaseFeatures(BoundsScaler):
 FEATURES = {"bounds": BoundsScaler, "release": ReleaseFeatures}
 
 
-class CascadeTD3(SplitLearningRates, TD3):
+class TimedUpdates:
+    """Mixin: the wall seconds spent in `train` (SB3's public hook for the gradient updates), so
+    a run can say where its time went (updates, against env steps and validation)."""
+
+    update_seconds: float = 0.0
+
+    def train(self, gradient_steps: int, batch_size: int = 100) -> None:
+        started = time.perf_counter()
+        super().train(gradient_steps, batch_size)  # type: ignore[misc]
+        self.update_seconds += time.perf_counter() - started
+
+
+class CascadeTD3(TimedUpdates, SplitLearningRates, TD3):
     pass
 
 
-class CascadeDDPG(SplitLearningRates, DDPG):
+class CascadeDDPG(TimedUpdates, SplitLearningRates, DDPG):
     pass
 
 

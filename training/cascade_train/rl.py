@@ -333,6 +333,7 @@ class Monitor(BaseCallback):
         # decay -> the average of the actor's weights (None before the first update)
         self.emas: dict[float, dict | None] = {d: None for d in (s.actor_average, *s.more_averages) if d > 0}
         self.episodes = 0
+        self.validation_seconds = 0.0
         # The training envs' config after --later-from-steps (None: no switch, or done).
         self.later_config = env_config(s, later=True) if s.has_later else None
         self.switched_at: int | None = None
@@ -344,6 +345,7 @@ class Monitor(BaseCallback):
 
     def validate(self) -> None:
         """Validates the actor and its slow average; the better of the two may become the export."""
+        started = time.perf_counter()
         actor = self.model.actor
         actor.set_training_mode(False)
         m = self.validator.run(actor)
@@ -385,6 +387,7 @@ class Monitor(BaseCallback):
         shown = {k: v for k, v in shown.items() if not k.endswith("score")}
         self.bar.set_postfix(shown)
         self.bar.write(f"[{self.wall():6.0f} s, {self.num_timesteps} steps] validation: {shown}")
+        self.validation_seconds += time.perf_counter() - started
 
     def update_average(self) -> None:
         """Exponential moving average of the actor's weights (Polyak averaging for evaluation):
@@ -437,6 +440,19 @@ class Monitor(BaseCallback):
         self.bar.close()
 
 
+def time_split(model, monitor: Monitor, wall: float) -> dict[str, float]:
+    """Where a run's wall clock went: the gradient updates, the validations, the env steps and the
+    rest of SB3's loop (what is left); ms per update."""
+    updates, validation = model.update_seconds, monitor.validation_seconds
+    n = update_count(model)
+    return {
+        "updatesS": round(updates, 1),
+        "validationS": round(validation, 1),
+        "envStepsAndLoopS": round(wall - updates - validation, 1),
+        "msPerUpdate": round(1000 * updates / n, 3) if n else float("nan"),
+    }
+
+
 def train(s: RLSettings) -> dict:
     from .export import export_model, machine_description
     from .metadata import install_policy
@@ -480,6 +496,7 @@ def train(s: RLSettings) -> dict:
             "rlUpdates": update_count(model),
             "referenceQueries": reference_queries,
             "trainingSeconds": round(wall, 1),
+            "timeSplit": time_split(model, monitor, wall),
             "cutShortByMinutes": monitor.cut_short,
             "hyperparameters": recorded_settings(s),
             "trainingEnvConfig": config,
@@ -490,13 +507,16 @@ def train(s: RLSettings) -> dict:
         }
         export_dir = run_dir / "export"
         spec_entry = env.spec_entry
+        exporting = time.perf_counter()
         result = export_model(model, spec_entry, s.task, export_dir, meta)
+        export_seconds = time.perf_counter() - exporting
     finally:
         env.close()
         validator.close()
     summary = {
         "runDir": str(run_dir),
         "export": result,
+        "timeSplit": {**meta["timeSplit"], "exportS": round(export_seconds, 1)},
         **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")},
     }
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))

@@ -37,6 +37,11 @@ def test_test_reach_learns_and_exports_rl_metadata(tmp_path):
     assert meta["algorithm"] == "TD3"
     assert meta["referenceQueries"] == 0
     assert meta["rlUpdates"] > 0 and meta["rlUpdates"] == summary["rlUpdates"]
+    # Where the time went: the parts are each positive and add up to no more than the run.
+    split = summary["timeSplit"]
+    assert split["updatesS"] > 0 and split["validationS"] > 0 and split["exportS"] > 0
+    assert split["updatesS"] + split["validationS"] <= meta["trainingSeconds"] + 0.2
+    assert split["msPerUpdate"] > 0 and meta["timeSplit"]["updatesS"] == split["updatesS"]
     for unset in ("behaviourCloning", "warmStart", "directorDagger"):
         assert unset not in meta
     assert meta["reproduce"].startswith(
