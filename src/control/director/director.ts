@@ -6,7 +6,11 @@ import type { Hand, Pattern } from '../../siteswap/types';
 import type { SceneSnapshot } from '../../sim/snapshot';
 import type { Policy } from '../policy';
 import type { JugglerSession, SessionEvent, SessionStats } from '../session';
+import { BallsInPlay, type BallBook, type PendingFeed } from './balls';
+import { DirectorBooks } from './books';
 import { createBeatClock, stepsUntil, type BeatClock } from './clock';
+import { createHandStates, type LateThrow } from './handState';
+import type { DirectorNotation } from './notation';
 import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './plan';
 import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './switch';
 import { startupPlan, type FedBall } from './startup';
@@ -16,13 +20,14 @@ import {
   BODY_REACH_MPS,
   throwVelocityMps,
 } from './targets';
-import type { DirectorTransition } from './transition';
 import type { DirectorWorld } from './world';
 import type { ExecutionNoise } from '../executionNoise';
 import { handoverDistance, handoverStateOfObservation } from '../../env/handover';
 import { defaultTaskDistribution, longestThrowTimeLeftS } from '../../env/tasks';
 import { unsupportedReason } from '../verdict';
 import { diagnoseDrop, handName, type DropDiagnosis, type ThrowRecord } from '../verdictDiagnosis';
+
+export type { DirectorNotation } from './notation';
 
 /** A late catch still gets this much time in the hand before its throw, s. */
 export const LATE_MIN_DWELL_S = 0.06;
@@ -49,21 +54,6 @@ export const NOTATION_MAX_BALLS = 32;
 /** A switch that does not fit at the next period boundary is tried at this many boundaries. */
 const SWITCH_BOUNDARY_TRIES = 4;
 
-/** The notation services the director uses (the siteswap library, wired by the session factory). */
-export interface DirectorNotation {
-  parse(text: string): { ok: true; pattern: Pattern } | { ok: false; message: string };
-  /** Thesis eq. 2.1 for a throw value: flight time and the dwell before it, s. */
-  timing(value: number): { flightTimeS: number; dwellS: number };
-  /**
-   * Throws that take the balls from `from` (at the start of its period) to `to`'s state, hand by
-   * hand and beat by beat from a beat of parity `startParity`: throws, balls put away (remove)
-   * and new balls that arrive in a hand on a beat (add, then thrown as planned).
-   */
-  transition(from: Pattern, to: Pattern, startParity: 0 | 1): DirectorTransition;
-  /** The basic (cascade/fountain) pattern of n balls. */
-  basic(balls: number): Pattern | null;
-}
-
 export interface DirectorConfig {
   world: DirectorWorld;
   pattern: Pattern;
@@ -85,27 +75,6 @@ export interface DirectorConfig {
   noise?: ExecutionNoise | null;
 }
 
-type BallStatus = 'pending' | 'air' | 'held' | 'stored' | 'dropped';
-
-interface BallBook {
-  id: number;
-  status: BallStatus;
-  /** Hand holding it (held) or the hand it flies to (air). */
-  hand: Hand;
-  /** Beat at which it is next thrown. */
-  dueBeat: number;
-  /** Expected catch time when airborne, s. */
-  catchTimeS: number;
-  last?: ThrowRecord;
-}
-
-interface PendingFeed {
-  spawnTimeS: number;
-  positionM: [number, number];
-  velocityMps: [number, number];
-  record: ThrowRecord;
-}
-
 /**
  * A committed switch whose first beat is still ahead: a newer request replaces it (so quick
  * changes never queue up), undoing its plan and taking back the balls it tossed in.
@@ -118,47 +87,14 @@ interface PendingSwitch {
   feeds: PendingFeed[];
 }
 
-interface LateThrow {
-  entry: PlannedThrow;
-  /** Give up waiting for the ball after this time, s. */
-  giveUpS: number;
-  /** Set once caught: the release time, s. */
-  releaseS: number | null;
-}
-
-interface NextEntryCache {
-  version: number;
-  fromBeat: number;
-  entry: PlannedThrow | null;
-}
+/** Both hands, right first: the order in which every phase of a step visits them. */
+const HANDS: readonly Hand[] = [0, 1];
 
 /**
  * The throw env's default tasks: the starts the handover distance is measured against, and the
  * longest time before a release the throw is handed (the hand holds the ball until then).
  */
 const THROW_TASK = defaultTaskDistribution();
-
-function emptyError() {
-  return { sum: 0, n: 0, max: 0 };
-}
-
-function addError(e: { sum: number; n: number; max: number }, x: number): void {
-  e.sum += x;
-  e.n++;
-  e.max = Math.max(e.max, x);
-}
-
-/** |v − target| / |wanted|: a release velocity's error relative to the wanted speed. */
-function relativeError(
-  v: readonly [number, number],
-  target: readonly [number, number],
-  wanted: readonly [number, number],
-): number {
-  return (
-    Math.hypot(v[0] - target[0], v[1] - target[1]) /
-    Math.max(1e-6, Math.hypot(wanted[0], wanted[1]))
-  );
-}
 
 export class Director implements JugglerSession {
   private readonly world: DirectorWorld;
@@ -173,43 +109,26 @@ export class Director implements JugglerSession {
   private readonly aimIntoWind: boolean;
   private readonly oneEarlyS: number;
   private readonly handAcrossOnes: boolean;
-  /** The next beat whose throws have not been executed. */
-  private nextBeat = 0;
-  private readonly balls = new Map<number, BallBook>();
-  private readonly feeds: PendingFeed[] = [];
-  private readonly late: [LateThrow | null, LateThrow | null] = [null, null];
-  private readonly storeOnCatch: [boolean, boolean] = [false, false];
-  /** When each hand caught the ball it holds, s (-Infinity: from the start; null: empty). */
-  private readonly heldSinceS: [number | null, number | null] = [null, null];
-  /** Throws already released ahead of their beat (early 1s), keyed beat * 2 + hand. */
-  private readonly releasedEarly = new Set<number>();
-  private events: SessionEvent[] = [];
-  private catches = 0;
-  private throws = 0;
-  private drops = 0;
-  private firstDropAt: number | null = null;
-  private firstDrop: DropDiagnosis | null = null;
-  private readonly throwError = emptyError();
-  private readonly throwAimedError = emptyError();
-  private readonly catchError = emptyError();
-  private readonly handover = emptyError();
-  private handoversInside = 0;
-  /** Whether each hand was in throw mode on the previous control step (a throw begins after not). */
-  private readonly wasThrowing: [boolean, boolean] = [false, false];
-  private fault: string | null = null;
-  private readonly catchObs: Float32Array;
-  private readonly throwObs: Float32Array;
-  private readonly catchArms: Hand[] = [];
-  private readonly throwArms: Hand[] = [];
-  private maxThrow: number;
-  private pendingSwitch: PendingSwitch | null = null;
   private readonly reachMps: number;
   private readonly handPeriodS: number;
   private readonly noise: ExecutionNoise | null;
   /** The longest time before a release the throw policy is handed, s (THROW_TASK). */
   private readonly throwWindowS: number;
-  /** A throw whose beat has been executed but whose (noisy, late) release is still ahead. */
-  private readonly deferred: [PlannedThrow | null, PlannedThrow | null] = [null, null];
+  /** The next beat whose throws have not been executed. */
+  private nextBeat = 0;
+  /** The highest throw the plan has held, which bounds its look-aheads. */
+  private maxThrow: number;
+  private readonly balls = new BallsInPlay();
+  private readonly hands = createHandStates();
+  private readonly books = new DirectorBooks();
+  private events: SessionEvent[] = [];
+  private fault: string | null = null;
+  private pendingSwitch: PendingSwitch | null = null;
+  /** This step's observations and the hands they belong to, one batch per role. */
+  private readonly catchObs: Float32Array;
+  private readonly throwObs: Float32Array;
+  private readonly catchArms: Hand[] = [];
+  private readonly throwArms: Hand[] = [];
 
   constructor(config: DirectorConfig) {
     this.world = config.world;
@@ -243,8 +162,8 @@ export class Director implements JugglerSession {
     const start = startupPlan(this.plan, this.maxThrow + 2);
     for (const h of start.held) {
       const id = this.world.addBallInHand(h.hand);
-      this.heldSinceS[h.hand] = -Infinity;
-      this.balls.set(id, { id, status: 'held', hand: h.hand, dueBeat: h.beat, catchTimeS: 0 });
+      this.hands[h.hand].heldSinceS = -Infinity;
+      this.balls.add({ id, status: 'held', hand: h.hand, dueBeat: h.beat, catchTimeS: 0 });
     }
     for (const f of start.fed) this.queueFeed(f);
   }
@@ -281,18 +200,21 @@ export class Director implements JugglerSession {
       velocityMps: ballisticVelocityMps(v0, dt, this.windMps2, g),
       record,
     };
-    this.feeds.push(feed);
-    this.feeds.sort((a, b) => a.spawnTimeS - b.spawnTimeS);
+    this.balls.queueFeed(feed);
     return feed;
+  }
+
+  private emit(e: SessionEvent): void {
+    if (this.events.length >= this.maxQueuedEvents) this.events.shift();
+    this.events.push(e);
   }
 
   private spawnFeeds(): void {
     const now = this.world.timeS;
-    while (this.feeds.length > 0 && this.feeds[0].spawnTimeS <= now + 1e-9) {
-      const f = this.feeds.shift()!;
+    for (let f = this.balls.takeDueFeed(now); f; f = this.balls.takeDueFeed(now)) {
       const id = this.world.addBallInFlight(f.positionM, f.velocityMps);
       f.record.ball = id;
-      this.balls.set(id, {
+      this.balls.add({
         id,
         status: 'air',
         hand: f.record.dest,
@@ -303,24 +225,181 @@ export class Director implements JugglerSession {
     }
   }
 
-  private emit(e: SessionEvent): void {
-    if (this.events.length >= this.maxQueuedEvents) this.events.shift();
-    this.events.push(e);
+  async step(): Promise<void> {
+    if (this.fault) return;
+    const world = this.world;
+    const now = world.timeS;
+    this.spawnFeeds();
+    // Early 1s (and throws the timing noise makes early) leave before their beat; everything
+    // else at the control step nearest its beat.
+    for (const hand of HANDS) {
+      const h = this.hands[hand];
+      if (h.late || h.deferred || world.heldBall(hand) === null) continue;
+      const e = this.nextEntryFor(hand, this.nextBeat);
+      if (
+        e &&
+        e.kind === 'throw' &&
+        (e.value === 1 || this.releaseTimeS(e) < this.clock.timeOfBeat(e.beat)) &&
+        stepsUntil(this.releaseTimeS(e), now, world.dtS) === 0
+      ) {
+        this.releaseAs(hand, e, this.flightS(e, this.releaseTimeS(e)));
+        h.releasedEarly.add(e.beat);
+      }
+    }
+    // Release happens between steps.
+    while (stepsUntil(this.clock.timeOfBeat(this.nextBeat), now, world.dtS) === 0)
+      this.executeBeat(this.nextBeat++);
+    // Throws the timing noise made late leave on the step nearest their noisy release.
+    for (const hand of HANDS) {
+      const h = this.hands[hand];
+      const d = h.deferred;
+      if (!d || stepsUntil(this.releaseTimeS(d), now, world.dtS) > 0) continue;
+      h.deferred = null;
+      if (world.heldBall(hand) !== null) this.releaseAs(hand, d, this.flightS(d, now));
+    }
+    for (const hand of HANDS) {
+      const h = this.hands[hand];
+      const l = h.late;
+      if (!l) continue;
+      if (l.releaseS === null && now > l.giveUpS) h.late = null;
+      else if (l.releaseS !== null && stepsUntil(l.releaseS, now, world.dtS) === 0) {
+        this.releaseAs(hand, l.entry, this.lateFlightS(l, now));
+        h.late = null;
+      }
+    }
+    // Modes: holding -> throw mode toward the next planned throw; empty -> catch mode.
+    this.catchArms.length = 0;
+    this.throwArms.length = 0;
+    for (const hand of HANDS) {
+      const h = this.hands[hand];
+      const throwing = h.wasThrowing;
+      h.wasThrowing = false;
+      const held = world.heldBall(hand);
+      // An empty hand always catches (the world never lets a hand re-catch the ball it released
+      // before that ball has left its catch radius).
+      world.setCatching(hand, held === null);
+      if (held === null) {
+        const incoming = this.balls.incomingFor(hand);
+        if (!incoming) {
+          world.holdReady(hand);
+          continue;
+        }
+        world.buildCatchObservation(
+          hand,
+          incoming.id,
+          this.catchObs.subarray(this.catchArms.length * world.catchObsSize),
+        );
+        this.catchArms.push(hand);
+        continue;
+      }
+      const l = h.late;
+      const e = l ? l.entry : (h.deferred ?? this.nextEntryFor(hand, this.nextBeat));
+      if (!e) {
+        world.holdReady(hand);
+        continue;
+      }
+      if (e.kind === 'store') {
+        // Put away on its beat (executeBeat); until then the hand waits with it.
+        world.holdReady(hand);
+        continue;
+      }
+      const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
+      // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
+      const leftS = stepsUntil(releaseS, now, world.dtS) * world.dtS;
+      if (leftS > this.throwWindowS + 1e-9) {
+        // A long dwell (a slow tempo): the hand waits with the ball until the throw's window.
+        world.holdReady(hand);
+        continue;
+      }
+      const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
+      const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
+      world.buildThrowObservation(hand, held, leftS, this.wantedVelocity(e, flightS), obs);
+      this.throwArms.push(hand);
+      h.wasThrowing = true;
+      if (!throwing)
+        this.books.recordHandover(handoverDistance(handoverStateOfObservation(obs), THROW_TASK));
+    }
+    // One query after the other: onnxruntime-web runs one wasm session at a time anyway, and a
+    // sweep of hundreds of thousands of interleaved runs of two sessions once aborted in the wasm.
+    await this.actRole('catch');
+    await this.actRole('throw');
+    world.step();
+    this.handleWorldEvents();
   }
 
-  private readonly nextEntryCache: [NextEntryCache | null, NextEntryCache | null] = [null, null];
+  private async actRole(role: 'catch' | 'throw'): Promise<void> {
+    const arms = role === 'catch' ? this.catchArms : this.throwArms;
+    if (arms.length === 0) return;
+    const policy = this.policies[role];
+    const obsSize = role === 'catch' ? this.world.catchObsSize : this.world.throwObsSize;
+    const obs = (role === 'catch' ? this.catchObs : this.throwObs).subarray(
+      0,
+      arms.length * obsSize,
+    );
+    const actions = await policy.act(obs, arms.length);
+    const n = policy.actionSize;
+    arms.forEach((arm, i) => this.world.applyAction(arm, actions.subarray(i * n, (i + 1) * n)));
+  }
+
+  /** The world's catches, drops and faults of the step just taken, into the books and events. */
+  private handleWorldEvents(): void {
+    for (const ev of this.world.drainEvents()) {
+      if (ev.kind === 'nan') {
+        this.fault = ev.message;
+        this.emit({ timeS: ev.timeS, kind: 'error', message: `simulation fault: ${ev.message}` });
+        continue;
+      }
+      const ball = ev.ball ?? -1;
+      const book = this.balls.get(ball);
+      if (ev.kind === 'catch' && ev.arm !== undefined) {
+        const hand = ev.arm;
+        const h = this.hands[hand];
+        this.books.recordCatch(Math.abs(ev.y - this.world.catchPointM(hand)[1]));
+        if (book) {
+          book.status = 'held';
+          book.hand = hand;
+        }
+        h.heldSinceS = ev.timeS;
+        this.emit({
+          timeS: ev.timeS,
+          kind: 'catch',
+          hand,
+          ball,
+          message: `${handName(hand)} hand catches ball ${ball}`,
+        });
+        const l = h.late;
+        if (l && l.releaseS === null) l.releaseS = ev.timeS + LATE_MIN_DWELL_S;
+        if (h.storeOnCatch) {
+          h.storeOnCatch = false;
+          this.storeHeld(hand);
+        }
+      } else if (ev.kind === 'drop') {
+        if (book) book.status = 'dropped';
+        const diagnosis = diagnoseDrop(
+          ball,
+          ev.timeS,
+          book?.last,
+          this.windMps2,
+          this.world.gravityMps2,
+        );
+        this.books.recordDrop(ev.timeS, diagnosis);
+        this.emit({ timeS: ev.timeS, kind: 'drop', ball, message: `drop ${diagnosis.message}` });
+      }
+    }
+  }
 
   /** The first real throw (or store) planned for `hand` from `fromBeat` on, skipping holds. */
   private nextEntryFor(hand: Hand, fromBeat: number): PlannedThrow | null {
     const e = this.cachedNextEntryFor(hand, fromBeat);
     // A 1 already released ahead of its beat is done: the ball now held is for the next one.
-    if (e && this.releasedEarly.has(e.beat * 2 + hand))
+    if (e && this.hands[hand].releasedEarly.has(e.beat))
       return this.searchNextEntry(hand, e.beat + 1);
     return e;
   }
 
   private cachedNextEntryFor(hand: Hand, fromBeat: number): PlannedThrow | null {
-    const c = this.nextEntryCache[hand];
+    const h = this.hands[hand];
+    const c = h.nextEntry;
     if (
       c &&
       c.version === this.plan.version &&
@@ -329,7 +408,7 @@ export class Director implements JugglerSession {
     )
       return c.entry;
     const entry = this.searchNextEntry(hand, fromBeat);
-    this.nextEntryCache[hand] = { version: this.plan.version, fromBeat, entry };
+    h.nextEntry = { version: this.plan.version, fromBeat, entry };
     return entry;
   }
 
@@ -383,7 +462,7 @@ export class Director implements JugglerSession {
       r.velocityMps = this.noise.releaseVelocity(r.velocityMps, e.beat, hand);
       this.world.setBallVelocity(r.ball, r.velocityMps);
     }
-    this.heldSinceS[hand] = null;
+    this.hands[hand].heldSinceS = null;
     const now = this.world.timeS;
     const record: ThrowRecord = {
       ball: r.ball,
@@ -407,10 +486,8 @@ export class Director implements JugglerSession {
       book.catchTimeS = now + flightTimeS;
       book.last = record;
     }
-    this.throws++;
-    addError(this.throwError, relativeError(r.velocityMps, wanted, wanted));
     const aim = this.aimedVelocity(e, r.positionM, flightTimeS);
-    addError(this.throwAimedError, relativeError(r.velocityMps, aim, wanted));
+    this.books.recordThrow(r.velocityMps, wanted, aim);
     this.emit({
       timeS: now,
       kind: 'throw',
@@ -423,19 +500,11 @@ export class Director implements JugglerSession {
     });
   }
 
-  private incomingFor(hand: Hand): BallBook | null {
-    let best: BallBook | null = null;
-    for (const b of this.balls.values())
-      if (b.status === 'air' && b.hand === hand && (!best || b.catchTimeS < best.catchTimeS))
-        best = b;
-    return best;
-  }
-
   private storeHeld(hand: Hand): void {
     const id = this.world.heldBall(hand);
     if (id === null) return;
     this.world.storeBall(id);
-    this.heldSinceS[hand] = null;
+    this.hands[hand].heldSinceS = null;
     const book = this.balls.get(id);
     if (book) book.status = 'stored';
     this.emit({
@@ -447,7 +516,6 @@ export class Director implements JugglerSession {
     });
   }
 
-  /** Executes the plan for `beat`: throws, holds and stores of both hands. */
   /** When a planned throw leaves the hand, s: as planned, off by the timing noise if any. */
   private releaseTimeS(e: PlannedThrow): number {
     const planned = this.plannedReleaseTimeS(e);
@@ -461,16 +529,18 @@ export class Director implements JugglerSession {
     if (e.value !== 1 || e.kind !== 'throw') return onBeatS;
     // Early only if the ball will have been in the hand long enough by then (a ball fed in just
     // after the hand's previous throw, as in "(3x,+1)!", leaves on the beat).
-    const since = this.heldSinceS[e.hand];
+    const since = this.hands[e.hand].heldSinceS;
     if (since !== null && onBeatS - this.oneEarlyS - since < MIN_HOLD_BEFORE_EARLY_S)
       return onBeatS;
     return onBeatS - this.oneEarlyS;
   }
 
+  /** Executes the plan for `beat`: throws, holds and stores of both hands. */
   private executeBeat(beat: number): void {
     for (const e of this.plan.throwsAt(beat)) {
       const hand = e.hand;
-      if (this.releasedEarly.delete(beat * 2 + hand)) continue;
+      const h = this.hands[hand];
+      if (h.releasedEarly.delete(beat)) continue;
       const held = this.world.heldBall(hand);
       if (e.kind === 'hold') {
         const book = held === null ? null : this.balls.get(held);
@@ -478,21 +548,21 @@ export class Director implements JugglerSession {
         continue;
       }
       // An empty hand whose ball for this beat is still in the air: a late catch.
-      const lateBall = held === null ? this.incomingFor(hand) : null;
+      const lateBall = held === null ? this.balls.incomingFor(hand) : null;
       const isLate = lateBall !== null && lateBall.dueBeat === beat;
       if (e.kind === 'store') {
         if (held !== null) this.storeHeld(hand);
-        else if (isLate) this.storeOnCatch[hand] = true;
+        else if (isLate) h.storeOnCatch = true;
         continue;
       }
       if (held !== null) {
         // A release the timing noise puts after this step waits for its own step.
         if (this.noise && stepsUntil(this.releaseTimeS(e), this.world.timeS, this.world.dtS) > 0)
-          this.deferred[hand] = e;
+          h.deferred = e;
         else this.releaseAs(hand, e, this.flightS(e, this.world.timeS));
       } else if (isLate) {
         // A late catch: throw as soon as it is caught, aiming to land on time (thesis §3.1).
-        this.late[hand] = { entry: e, giveUpS: this.world.timeS + LATE_GRACE_S, releaseS: null };
+        h.late = { entry: e, giveUpS: this.world.timeS + LATE_GRACE_S, releaseS: null };
       }
     }
   }
@@ -522,199 +592,18 @@ export class Director implements JugglerSession {
     return Math.max(onTime, LATE_MIN_FLIGHT_FRACTION * nominal);
   }
 
-  private handleWorldEvents(): void {
-    for (const ev of this.world.drainEvents()) {
-      if (ev.kind === 'nan') {
-        this.fault = ev.message;
-        this.emit({ timeS: ev.timeS, kind: 'error', message: `simulation fault: ${ev.message}` });
-        continue;
-      }
-      const ball = ev.ball ?? -1;
-      const book = this.balls.get(ball);
-      if (ev.kind === 'catch' && ev.arm !== undefined) {
-        const hand = ev.arm;
-        this.catches++;
-        const err = Math.abs(ev.y - this.world.catchPointM(hand)[1]);
-        addError(this.catchError, err);
-        if (book) {
-          book.status = 'held';
-          book.hand = hand;
-        }
-        this.heldSinceS[hand] = ev.timeS;
-        this.emit({
-          timeS: ev.timeS,
-          kind: 'catch',
-          hand,
-          ball,
-          message: `${handName(hand)} hand catches ball ${ball}`,
-        });
-        const l = this.late[hand];
-        if (l && l.releaseS === null) l.releaseS = ev.timeS + LATE_MIN_DWELL_S;
-        if (this.storeOnCatch[hand]) {
-          this.storeOnCatch[hand] = false;
-          this.storeHeld(hand);
-        }
-      } else if (ev.kind === 'drop') {
-        if (book) book.status = 'dropped';
-        this.drops++;
-        const diagnosis = diagnoseDrop(
-          ball,
-          ev.timeS,
-          book?.last,
-          this.windMps2,
-          this.world.gravityMps2,
-        );
-        if (this.firstDropAt === null) {
-          this.firstDropAt = ev.timeS;
-          this.firstDrop = diagnosis;
-        }
-        this.emit({ timeS: ev.timeS, kind: 'drop', ball, message: `drop ${diagnosis.message}` });
-      }
-    }
-  }
-
-  async step(): Promise<void> {
-    if (this.fault) return;
-    const world = this.world;
-    const now = world.timeS;
-    this.spawnFeeds();
-    // Early 1s (and throws the timing noise makes early) leave before their beat; everything
-    // else at the control step nearest its beat.
-    for (const hand of [0, 1] as Hand[]) {
-      if (this.late[hand] || this.deferred[hand] || world.heldBall(hand) === null) continue;
-      const e = this.nextEntryFor(hand, this.nextBeat);
-      if (
-        e &&
-        e.kind === 'throw' &&
-        (e.value === 1 || this.releaseTimeS(e) < this.clock.timeOfBeat(e.beat)) &&
-        stepsUntil(this.releaseTimeS(e), now, world.dtS) === 0
-      ) {
-        this.releaseAs(hand, e, this.flightS(e, this.releaseTimeS(e)));
-        this.releasedEarly.add(e.beat * 2 + hand);
-      }
-    }
-    // Release happens between steps.
-    while (stepsUntil(this.clock.timeOfBeat(this.nextBeat), now, world.dtS) === 0)
-      this.executeBeat(this.nextBeat++);
-    // Throws the timing noise made late leave on the step nearest their noisy release.
-    for (const hand of [0, 1] as Hand[]) {
-      const d = this.deferred[hand];
-      if (!d || stepsUntil(this.releaseTimeS(d), now, world.dtS) > 0) continue;
-      this.deferred[hand] = null;
-      if (world.heldBall(hand) !== null) this.releaseAs(hand, d, this.flightS(d, now));
-    }
-    for (const hand of [0, 1] as Hand[]) {
-      const l = this.late[hand];
-      if (!l) continue;
-      if (l.releaseS === null && now > l.giveUpS) this.late[hand] = null;
-      else if (l.releaseS !== null && stepsUntil(l.releaseS, now, world.dtS) === 0) {
-        this.releaseAs(hand, l.entry, this.lateFlightS(l, now));
-        this.late[hand] = null;
-      }
-    }
-    // Modes: holding -> throw mode toward the next planned throw; empty -> catch mode.
-    this.catchArms.length = 0;
-    this.throwArms.length = 0;
-    for (const hand of [0, 1] as Hand[]) {
-      const throwing = this.wasThrowing[hand];
-      this.wasThrowing[hand] = false;
-      const held = world.heldBall(hand);
-      // An empty hand always catches (the world never lets a hand re-catch the ball it released
-      // before that ball has left its catch radius).
-      world.setCatching(hand, held === null);
-      if (held === null) {
-        const incoming = this.incomingFor(hand);
-        if (!incoming) {
-          world.holdReady(hand);
-          continue;
-        }
-        world.buildCatchObservation(
-          hand,
-          incoming.id,
-          this.catchObs.subarray(this.catchArms.length * world.catchObsSize),
-        );
-        this.catchArms.push(hand);
-        continue;
-      }
-      const l = this.late[hand];
-      const e = l ? l.entry : (this.deferred[hand] ?? this.nextEntryFor(hand, this.nextBeat));
-      if (!e) {
-        world.holdReady(hand);
-        continue;
-      }
-      if (e.kind === 'store') {
-        // Put away on its beat (executeBeat); until then the hand waits with it.
-        world.holdReady(hand);
-        continue;
-      }
-      const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
-      // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
-      const leftS = stepsUntil(releaseS, now, world.dtS) * world.dtS;
-      if (leftS > this.throwWindowS + 1e-9) {
-        // A long dwell (a slow tempo): the hand waits with the ball until the throw's window.
-        world.holdReady(hand);
-        continue;
-      }
-      const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
-      const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
-      world.buildThrowObservation(hand, held, leftS, this.wantedVelocity(e, flightS), obs);
-      this.throwArms.push(hand);
-      this.wasThrowing[hand] = true;
-      if (!throwing) {
-        const d = handoverDistance(handoverStateOfObservation(obs), THROW_TASK);
-        addError(this.handover, d);
-        if (d === 0) this.handoversInside++;
-      }
-    }
-    // One query after the other: onnxruntime-web runs one wasm session at a time anyway, and a
-    // sweep of hundreds of thousands of interleaved runs of two sessions once aborted in the wasm.
-    await this.actRole('catch');
-    await this.actRole('throw');
-    world.step();
-    this.handleWorldEvents();
-  }
-
-  private async actRole(role: 'catch' | 'throw'): Promise<void> {
-    const arms = role === 'catch' ? this.catchArms : this.throwArms;
-    if (arms.length === 0) return;
-    const policy = this.policies[role];
-    const obsSize = role === 'catch' ? this.world.catchObsSize : this.world.throwObsSize;
-    const obs = (role === 'catch' ? this.catchObs : this.throwObs).subarray(
-      0,
-      arms.length * obsSize,
-    );
-    const actions = await policy.act(obs, arms.length);
-    const n = policy.actionSize;
-    arms.forEach((arm, i) => this.world.applyAction(arm, actions.subarray(i * n, (i + 1) * n)));
-  }
-
   /** The scene now; the same object (its typed arrays refilled) on every call: copy to keep one. */
   snapshot(): SceneSnapshot {
     return this.world.snapshot();
   }
 
   stats(): SessionStats {
-    const mean = (e: { sum: number; n: number }) => (e.n === 0 ? 0 : e.sum / e.n);
-    return {
-      simSeconds: this.world.timeS,
-      catches: this.catches,
-      throws: this.throws,
-      drops: this.drops,
-      firstDropAt: this.firstDropAt,
-      throwVelocityError: { mean: mean(this.throwError), max: this.throwError.max },
-      throwAimedError: { mean: mean(this.throwAimedError), max: this.throwAimedError.max },
-      catchHeightError: { mean: mean(this.catchError), max: this.catchError.max },
-      handoverDistance: {
-        mean: mean(this.handover),
-        max: this.handover.max,
-        inside: this.handover.n === 0 ? 0 : this.handoversInside / this.handover.n,
-      },
-    };
+    return this.books.stats(this.world.timeS);
   }
 
   /** The first drop's diagnosis (null while none). */
   firstDropDiagnosis(): DropDiagnosis | null {
-    return this.firstDrop;
+    return this.books.firstDropDiagnosis();
   }
 
   /** A simulation fault (NaN, blow-up) that stopped the session, or null. */
@@ -729,9 +618,7 @@ export class Director implements JugglerSession {
 
   /** Balls on stage: held or in the air (not those still waiting to be fed in). */
   liveBalls(): number {
-    let n = 0;
-    for (const b of this.balls.values()) if (b.status === 'air' || b.status === 'held') n++;
-    return n;
+    return this.balls.liveCount();
   }
 
   drainEvents(): SessionEvent[] {
@@ -749,7 +636,7 @@ export class Director implements JugglerSession {
   private currentSlots(without: readonly PendingFeed[] = []): BallSlot[] {
     const skip = new Set(without.map((f) => f.record));
     const slots: BallSlot[] = [];
-    for (const b of this.balls.values()) {
+    for (const b of this.balls.all()) {
       if (!(b.status === 'air' || b.status === 'held') || (b.last && skip.has(b.last))) continue;
       // A 1 released early for a beat not executed yet is still that beat's ball, for the plan.
       const early = b.status === 'air' && b.last && !b.last.fed && b.last.beat >= this.nextBeat;
@@ -764,7 +651,7 @@ export class Director implements JugglerSession {
             : { hand: b.hand, beat: b.dueBeat },
       );
     }
-    for (const f of this.feeds)
+    for (const f of this.balls.feeds)
       if (!skip.has(f.record))
         slots.push({ hand: f.record.dest, beat: f.record.beat + f.record.value });
     return slots;
@@ -776,18 +663,18 @@ export class Director implements JugglerSession {
    */
   private owedThrow(b: BallBook): PlannedThrow | null {
     if (b.status === 'held') {
-      const d = this.deferred[b.hand];
+      const d = this.hands[b.hand].deferred;
       return d && this.world.heldBall(b.hand) === b.id ? d : null;
     }
-    const l = b.status === 'air' ? this.late[b.hand] : null;
-    return l && l.entry.beat === b.dueBeat && this.incomingFor(b.hand) === b ? l.entry : null;
+    const l = b.status === 'air' ? this.hands[b.hand].late : null;
+    return l && l.entry.beat === b.dueBeat && this.balls.incomingFor(b.hand) === b ? l.entry : null;
   }
 
   /** Balls whose flight is already fixed (in the air, or fed in later), leaving out `without`'s. */
   private airborneBalls(without: readonly PendingFeed[] = []): AirborneBall[] {
     const skip = new Set(without.map((f) => f.record));
     const out: AirborneBall[] = [];
-    for (const b of this.balls.values()) {
+    for (const b of this.balls.all()) {
       if (b.last && skip.has(b.last)) continue;
       if (b.status === 'air') out.push({ hand: b.hand, beat: b.dueBeat, catchTimeS: b.catchTimeS });
       // A release the timing noise delayed: its throw is fixed, only not made yet.
@@ -801,7 +688,7 @@ export class Director implements JugglerSession {
         });
       }
     }
-    for (const f of this.feeds)
+    for (const f of this.balls.feeds)
       if (!skip.has(f.record))
         out.push({
           hand: f.record.dest,
@@ -831,11 +718,7 @@ export class Director implements JugglerSession {
     this.plan.restore(p.planBefore);
     this.pattern = p.patternBefore;
     for (const f of p.feeds) {
-      const i = this.feeds.indexOf(f);
-      if (i >= 0) {
-        this.feeds.splice(i, 1);
-        continue;
-      }
+      if (this.balls.cancelFeed(f)) continue;
       const book = this.balls.get(f.record.ball);
       if (!book || book.status !== 'air') continue;
       this.world.storeBall(book.id);
