@@ -209,7 +209,27 @@ export class Director implements JugglerSession {
     this.events.push(e);
   }
 
-  private spawnFeeds(): void {
+  /**
+   * One 10 ms control step, phase by phase: fed balls enter, the releases due on this step leave
+   * (early, on the beat, deferred by the timing noise, after a late catch), each hand takes its
+   * mode, the policies act, the world steps and its catches and drops go into the books.
+   */
+  async step(): Promise<void> {
+    if (this.fault) return;
+    const now = this.world.timeS;
+    this.enterFedBalls();
+    this.releaseEarlyThrows(now);
+    this.executeDueBeats(now);
+    this.releaseDeferredThrows(now);
+    this.releaseLateThrows(now);
+    this.chooseModes(now);
+    await this.queryPolicies();
+    this.world.step();
+    this.handleWorldEvents();
+  }
+
+  /** Fed balls whose time has come enter the scene mid-flight. */
+  private enterFedBalls(): void {
     const now = this.world.timeS;
     for (let f = this.balls.takeDueFeed(now); f; f = this.balls.takeDueFeed(now)) {
       const id = this.world.addBallInFlight(f.positionM, f.velocityMps);
@@ -225,106 +245,136 @@ export class Director implements JugglerSession {
     }
   }
 
-  async step(): Promise<void> {
-    if (this.fault) return;
-    const world = this.world;
-    const now = world.timeS;
-    this.spawnFeeds();
-    // Early 1s (and throws the timing noise makes early) leave before their beat; everything
-    // else at the control step nearest its beat.
+  /**
+   * Early 1s (and throws the timing noise makes early) leave before their beat, on the step
+   * nearest their release; everything else at the control step nearest its beat.
+   */
+  private releaseEarlyThrows(now: number): void {
     for (const hand of HANDS) {
       const h = this.hands[hand];
-      if (h.late || h.deferred || world.heldBall(hand) === null) continue;
+      if (h.late || h.deferred || this.world.heldBall(hand) === null) continue;
       const e = this.nextEntryFor(hand, this.nextBeat);
       if (
         e &&
         e.kind === 'throw' &&
         (e.value === 1 || this.releaseTimeS(e) < this.clock.timeOfBeat(e.beat)) &&
-        stepsUntil(this.releaseTimeS(e), now, world.dtS) === 0
+        stepsUntil(this.releaseTimeS(e), now, this.world.dtS) === 0
       ) {
         this.releaseAs(hand, e, this.flightS(e, this.releaseTimeS(e)));
         h.releasedEarly.add(e.beat);
       }
     }
-    // Release happens between steps.
-    while (stepsUntil(this.clock.timeOfBeat(this.nextBeat), now, world.dtS) === 0)
+  }
+
+  /** Every beat due on this step: its throws, holds and stores (release happens between steps). */
+  private executeDueBeats(now: number): void {
+    while (stepsUntil(this.clock.timeOfBeat(this.nextBeat), now, this.world.dtS) === 0)
       this.executeBeat(this.nextBeat++);
-    // Throws the timing noise made late leave on the step nearest their noisy release.
+  }
+
+  /** Throws the timing noise made late leave on the step nearest their noisy release. */
+  private releaseDeferredThrows(now: number): void {
     for (const hand of HANDS) {
       const h = this.hands[hand];
       const d = h.deferred;
-      if (!d || stepsUntil(this.releaseTimeS(d), now, world.dtS) > 0) continue;
+      if (!d || stepsUntil(this.releaseTimeS(d), now, this.world.dtS) > 0) continue;
       h.deferred = null;
-      if (world.heldBall(hand) !== null) this.releaseAs(hand, d, this.flightS(d, now));
+      if (this.world.heldBall(hand) !== null) this.releaseAs(hand, d, this.flightS(d, now));
     }
+  }
+
+  /** A late catch's throw leaves after the ball's short dwell; a ball never caught is given up. */
+  private releaseLateThrows(now: number): void {
     for (const hand of HANDS) {
       const h = this.hands[hand];
       const l = h.late;
       if (!l) continue;
       if (l.releaseS === null && now > l.giveUpS) h.late = null;
-      else if (l.releaseS !== null && stepsUntil(l.releaseS, now, world.dtS) === 0) {
+      else if (l.releaseS !== null && stepsUntil(l.releaseS, now, this.world.dtS) === 0) {
         this.releaseAs(hand, l.entry, this.lateFlightS(l, now));
         h.late = null;
       }
     }
-    // Modes: holding -> throw mode toward the next planned throw; empty -> catch mode.
+  }
+
+  /**
+   * Modes: holding -> throw mode toward the next planned throw; empty -> catch mode. Fills this
+   * step's observation batches (catchArms, throwArms).
+   */
+  private chooseModes(now: number): void {
     this.catchArms.length = 0;
     this.throwArms.length = 0;
     for (const hand of HANDS) {
       const h = this.hands[hand];
       const throwing = h.wasThrowing;
       h.wasThrowing = false;
-      const held = world.heldBall(hand);
+      const held = this.world.heldBall(hand);
       // An empty hand always catches (the world never lets a hand re-catch the ball it released
       // before that ball has left its catch radius).
-      world.setCatching(hand, held === null);
-      if (held === null) {
-        const incoming = this.balls.incomingFor(hand);
-        if (!incoming) {
-          world.holdReady(hand);
-          continue;
-        }
-        world.buildCatchObservation(
-          hand,
-          incoming.id,
-          this.catchObs.subarray(this.catchArms.length * world.catchObsSize),
-        );
-        this.catchArms.push(hand);
-        continue;
-      }
-      const l = h.late;
-      const e = l ? l.entry : (h.deferred ?? this.nextEntryFor(hand, this.nextBeat));
-      if (!e) {
-        world.holdReady(hand);
-        continue;
-      }
-      if (e.kind === 'store') {
-        // Put away on its beat (executeBeat); until then the hand waits with it.
-        world.holdReady(hand);
-        continue;
-      }
-      const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
-      // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
-      const leftS = stepsUntil(releaseS, now, world.dtS) * world.dtS;
-      if (leftS > this.throwWindowS + 1e-9) {
-        // A long dwell (a slow tempo): the hand waits with the ball until the throw's window.
-        world.holdReady(hand);
-        continue;
-      }
-      const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
-      const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
-      world.buildThrowObservation(hand, held, leftS, this.wantedVelocity(e, flightS), obs);
-      this.throwArms.push(hand);
-      h.wasThrowing = true;
-      if (!throwing)
-        this.books.recordHandover(handoverDistance(handoverStateOfObservation(obs), THROW_TASK));
+      this.world.setCatching(hand, held === null);
+      if (held === null) this.prepareCatch(hand);
+      else this.prepareThrow(hand, held, throwing, now);
     }
-    // One query after the other: onnxruntime-web runs one wasm session at a time anyway, and a
-    // sweep of hundreds of thousands of interleaved runs of two sessions once aborted in the wasm.
+  }
+
+  /** An empty hand tracks the ball due to it soonest, or holds its ready pose. */
+  private prepareCatch(hand: Hand): void {
+    const incoming = this.balls.incomingFor(hand);
+    if (!incoming) {
+      this.world.holdReady(hand);
+      return;
+    }
+    this.world.buildCatchObservation(
+      hand,
+      incoming.id,
+      this.catchObs.subarray(this.catchArms.length * this.world.catchObsSize),
+    );
+    this.catchArms.push(hand);
+  }
+
+  /**
+   * A holding hand works toward its next throw once that is within the throw window; until then,
+   * or with nothing to throw, or a ball to put away, it waits in its ready pose.
+   */
+  private prepareThrow(hand: Hand, held: number, wasThrowing: boolean, now: number): void {
+    const world = this.world;
+    const h = this.hands[hand];
+    const l = h.late;
+    const e = l ? l.entry : (h.deferred ?? this.nextEntryFor(hand, this.nextBeat));
+    if (!e) {
+      world.holdReady(hand);
+      return;
+    }
+    if (e.kind === 'store') {
+      // Put away on its beat (executeBeat); until then the hand waits with it.
+      world.holdReady(hand);
+      return;
+    }
+    const releaseS = l ? (l.releaseS ?? now) : this.releaseTimeS(e);
+    // Whole control steps, as the envs give it: the steps until the release (stepsUntil).
+    const leftS = stepsUntil(releaseS, now, world.dtS) * world.dtS;
+    if (leftS > this.throwWindowS + 1e-9) {
+      // A long dwell (a slow tempo): the hand waits with the ball until the throw's window.
+      world.holdReady(hand);
+      return;
+    }
+    const flightS = l ? this.lateFlightS(l, releaseS) : this.flightS(e, releaseS);
+    const obs = this.throwObs.subarray(this.throwArms.length * world.throwObsSize);
+    world.buildThrowObservation(hand, held, leftS, this.wantedVelocity(e, flightS), obs);
+    this.throwArms.push(hand);
+    h.wasThrowing = true;
+    if (!wasThrowing)
+      this.books.recordHandover(handoverDistance(handoverStateOfObservation(obs), THROW_TASK));
+  }
+
+  /**
+   * The catch batch, then the throw batch, each to its policy; the actions go to the arms. One
+   * query after the other: onnxruntime-web runs one wasm session at a time anyway, and a sweep of
+   * hundreds of thousands of interleaved runs of two sessions once aborted in the wasm.
+   */
+  private async queryPolicies(): Promise<void> {
     await this.actRole('catch');
     await this.actRole('throw');
-    world.step();
-    this.handleWorldEvents();
   }
 
   private async actRole(role: 'catch' | 'throw'): Promise<void> {
