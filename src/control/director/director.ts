@@ -11,8 +11,15 @@ import { DirectorBooks } from './books';
 import { createBeatClock, stepsUntil, type BeatClock } from './clock';
 import { createHandStates, type LateThrow } from './handState';
 import type { DirectorNotation } from './notation';
-import { patternSegment, ThrowPlan, type BallSlot, type PlannedThrow } from './plan';
-import { busyHandLanding, planSwitch, type AirborneBall, type SwitchPlan } from './switch';
+import { patternSegment, ThrowPlan, type PlannedThrow } from './plan';
+import {
+  airborneBalls,
+  ballSlots,
+  findSwitch,
+  replaceableSwitch,
+  type FoundSwitch,
+  type PendingSwitch,
+} from './switch';
 import { startupPlan, type FedBall } from './startup';
 import {
   ballisticPositionM,
@@ -51,8 +58,6 @@ const LATE_MIN_FLIGHT_FRACTION = 0.6;
  * throw of 33, the one value with no character (its letter is the cross mark x).
  */
 export const NOTATION_MAX_BALLS = 32;
-/** A switch that does not fit at the next period boundary is tried at this many boundaries. */
-const SWITCH_BOUNDARY_TRIES = 4;
 
 export interface DirectorConfig {
   world: DirectorWorld;
@@ -73,18 +78,6 @@ export interface DirectorConfig {
   reachMps?: number;
   /** Execution noise at the release (executionNoise.ts); none when absent or null. */
   noise?: ExecutionNoise | null;
-}
-
-/**
- * A committed switch whose first beat is still ahead: a newer request replaces it (so quick
- * changes never queue up), undoing its plan and taking back the balls it tossed in.
- */
-interface PendingSwitch {
-  startBeat: number;
-  planBefore: ThrowPlan;
-  patternBefore: Pattern;
-  /** The new balls it feeds in (spawned ones carry their ball id in record.ball). */
-  feeds: PendingFeed[];
 }
 
 /** Both hands, right first: the order in which every phase of a step visits them. */
@@ -682,31 +675,6 @@ export class Director implements JugglerSession {
     this.world.setWind(windMps2);
   }
 
-  /** Where every ball in play is due next, for the plan checks (leaving out `without`'s balls). */
-  private currentSlots(without: readonly PendingFeed[] = []): BallSlot[] {
-    const skip = new Set(without.map((f) => f.record));
-    const slots: BallSlot[] = [];
-    for (const b of this.balls.all()) {
-      if (!(b.status === 'air' || b.status === 'held') || (b.last && skip.has(b.last))) continue;
-      // A 1 released early for a beat not executed yet is still that beat's ball, for the plan.
-      const early = b.status === 'air' && b.last && !b.last.fed && b.last.beat >= this.nextBeat;
-      // A ball whose beat has been executed but not yet thrown (a release the timing noise made
-      // late, or a late catch to be thrown on) is, for the plan, where that throw will take it.
-      const owed = this.owedThrow(b);
-      slots.push(
-        early
-          ? { hand: b.last!.hand, beat: b.last!.beat }
-          : owed
-            ? { hand: owed.dest, beat: owed.landBeat }
-            : { hand: b.hand, beat: b.dueBeat },
-      );
-    }
-    for (const f of this.balls.feeds)
-      if (!skip.has(f.record))
-        slots.push({ hand: f.record.dest, beat: f.record.beat + f.record.value });
-    return slots;
-  }
-
   /**
    * The throw an executed beat still owes ball `b`: the deferred release of the ball its hand
    * holds, or the late catch's throw for the ball coming down into an empty hand. Null if none.
@@ -720,47 +688,10 @@ export class Director implements JugglerSession {
     return l && l.entry.beat === b.dueBeat && this.balls.incomingFor(b.hand) === b ? l.entry : null;
   }
 
-  /** Balls whose flight is already fixed (in the air, or fed in later), leaving out `without`'s. */
-  private airborneBalls(without: readonly PendingFeed[] = []): AirborneBall[] {
-    const skip = new Set(without.map((f) => f.record));
-    const out: AirborneBall[] = [];
-    for (const b of this.balls.all()) {
-      if (b.last && skip.has(b.last)) continue;
-      if (b.status === 'air') out.push({ hand: b.hand, beat: b.dueBeat, catchTimeS: b.catchTimeS });
-      // A release the timing noise delayed: its throw is fixed, only not made yet.
-      const d = b.status === 'held' ? this.owedThrow(b) : null;
-      if (d) {
-        const releaseS = this.releaseTimeS(d);
-        out.push({
-          hand: d.dest,
-          beat: d.landBeat,
-          catchTimeS: releaseS + this.flightS(d, releaseS),
-        });
-      }
-    }
-    for (const f of this.balls.feeds)
-      if (!skip.has(f.record))
-        out.push({
-          hand: f.record.dest,
-          beat: f.record.beat + f.record.value,
-          catchTimeS: f.record.releaseTimeS + f.record.plannedFlightS,
-        });
-    return out;
-  }
-
-  /**
-   * The pending switch if a new one may replace it: none of its beats has come (the next beat,
-   * being prepared, is never changed) and none of its new balls has been caught yet.
-   */
-  private replaceablePending(): PendingSwitch | null {
-    const p = this.pendingSwitch;
-    if (!p || p.startBeat < this.nextBeat + 1) return null;
-    for (const f of p.feeds) {
-      if (f.record.ball < 0) continue;
-      const book = this.balls.get(f.record.ball);
-      if (book && book.status !== 'air') return null;
-    }
-    return p;
+  /** When the ball of an owed (deferred) throw comes down, s: its noisy release plus its flight. */
+  private owedCatchTimeS(d: PlannedThrow): number {
+    const releaseS = this.releaseTimeS(d);
+    return releaseS + this.flightS(d, releaseS);
   }
 
   /** Undoes a pending switch: its plan, its pattern, its new balls (taken back by the helper). */
@@ -785,60 +716,48 @@ export class Director implements JugglerSession {
 
   /**
    * Switches to `to` at the next period boundary of the running pattern (leaving the next beat
-   * alone, its throw is being prepared), with the library's transition throws; a changed ball count
-   * feeds new balls into the free slots or puts balls away.
+   * alone, its throw is being prepared) where it fits (switch.ts), with the library's transition
+   * throws; a changed ball count feeds new balls into the free slots or puts balls away.
    */
   private switchTo(to: Pattern, label: string): { ok: true } | { ok: false; message: string } {
     const why = unsupportedReason(to);
     if (why) return { ok: false, message: why };
     // A switch not begun yet is replaced: plan from where the juggle stood before it.
-    const pending = this.replaceablePending();
+    const pending = replaceableSwitch(this.pendingSwitch, this.nextBeat, this.balls);
     const basePlan = pending ? pending.planBefore : this.plan;
     const from = basePlan.last().pattern ?? (pending ? pending.patternBefore : this.pattern);
-    const slots = this.currentSlots(pending?.feeds);
-    const airborne = this.airborneBalls(pending?.feeds);
-    // The next period boundary, or a later one when a switch there does not fit (a ball already
-    // in the air would land in a hand still busy, a hand would hold two balls); the first reason
-    // is given when none of them fits.
-    const lastLanding = Math.max(this.nextBeat, ...airborne.map((b) => b.beat));
-    let startBeat = basePlan.nextPhaseZeroBeat(this.nextBeat + 1);
-    let planned: SwitchPlan | null = null;
-    let refusal: { ok: false; message: string } | null = null;
-    for (let tries = 0; tries < SWITCH_BOUNDARY_TRIES || startBeat <= lastLanding; tries++) {
-      const p = planSwitch({
-        basePlan,
-        from,
-        to,
-        startBeat,
-        transition: this.notation.transition(from, to, (startBeat & 1) as 0 | 1),
-        slots,
-        fromBeat: this.nextBeat,
-      });
-      const busy = p.ok
-        ? busyHandLanding(p.trial, startBeat, airborne, (b) => this.clock.timeOfBeat(b))
-        : null;
-      if (p.ok && busy === null) {
-        planned = p;
-        break;
-      }
-      refusal ??= p.ok
-        ? {
-            ok: false,
-            message: `the transition from ${from.normalized} to ${to.normalized} would land a ball in a busy hand on beat ${busy}`,
-          }
-        : p;
-      startBeat = basePlan.nextPhaseZeroBeat(startBeat + 1);
-    }
-    if (!planned) return refusal!;
-    const { segments, added } = planned;
+    const owed = (b: BallBook) => this.owedThrow(b);
+    const found = findSwitch({
+      basePlan,
+      from,
+      to,
+      nextBeat: this.nextBeat,
+      slots: ballSlots(this.balls, this.nextBeat, owed, pending?.feeds),
+      airborne: airborneBalls(this.balls, owed, (d) => this.owedCatchTimeS(d), pending?.feeds),
+      transition: (startParity) => this.notation.transition(from, to, startParity),
+      timeOfBeat: (b) => this.clock.timeOfBeat(b),
+    });
+    if (!found.ok) return found;
     if (pending) this.undoPending(pending);
+    this.commitSwitch(found, from, to, label);
+    return { ok: true };
+  }
+
+  /** Puts a found switch into the plan, tosses in the balls it adds and announces it. */
+  private commitSwitch(
+    found: Extract<FoundSwitch, { ok: true }>,
+    from: Pattern,
+    to: Pattern,
+    label: string,
+  ): void {
+    const { startBeat, plan: planned } = found;
     const planBefore = this.plan.clone();
     const patternBefore = this.pattern;
-    this.plan.switchAt(startBeat, segments);
+    this.plan.switchAt(startBeat, planned.segments);
     this.maxThrow = Math.max(this.maxThrow, to.maxThrow, ...planned.throwValues);
     this.pattern = to;
     const feeds: PendingFeed[] = [];
-    for (const s of added) {
+    for (const s of planned.added) {
       // A helper tosses the new ball into the free slot, as a throw of the new pattern's height.
       const value = Math.max(3, to.balls);
       const beat = s.beat - value;
@@ -859,7 +778,6 @@ export class Director implements JugglerSession {
         planned.beats > 0 ? ` (${planned.text})` : ''
       }`,
     });
-    return { ok: true };
   }
 
   setPattern(pattern: Pattern | string): { ok: true } | { ok: false; message: string } {
