@@ -29,3 +29,12 @@ def test_release_features_add_the_wanted_minus_palm_velocity_gap():
 def test_registry_has_td3_and_the_thesis_ddpg_only():
     assert ALGORITHMS == {"td3": CascadeTD3, "ddpg": CascadeDDPG}
     assert set(FEATURES) == {"bounds", "release"}
+
+
+def test_update_bench_times_sb3_and_a_plain_torch_update():
+    from cascade_train.bench import BenchSettings, bench
+
+    out = bench(BenchSettings(sizes=("16x16",), updates=5, repeats=1))
+    row = out["msPerUpdate"]["16x16"]
+    assert set(row) == {"sb3TD3", "sb3DDPG", "plainTorchTD3"}
+    assert all(v > 0 for v in row.values())
