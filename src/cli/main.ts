@@ -1,6 +1,7 @@
 // CLI entry point: `npm run -s cli -- <command> ...`. Dispatches to src/cli/commands/<command>.ts.
-// Contract (docs/design.md): --json prints one JSON object per line on stdout, human text on stderr;
-// bad arguments exit 2 with a usage message; no stack traces for user errors.
+// Contract (docs/design.md): --json prints one JSON object per line on stdout and nothing else
+// there; without it the report is on stdout; stderr holds errors and progress; bad arguments exit 2
+// with a usage message; no stack traces for user errors; a closed stdout (`| head`) ends quietly.
 import { UsageError } from '../args/args';
 import { guardTerminalOutput } from './terminalText';
 
@@ -44,9 +45,13 @@ function usage(): string {
 
 async function main(argv: string[]): Promise<number> {
   const [name, ...rest] = argv;
-  if (!name || name === '--help' || name === '-h') {
+  if (!name) {
     process.stderr.write(usage() + '\n');
-    return name ? 0 : 2;
+    return 2;
+  }
+  if (name === '--help' || name === '-h') {
+    process.stdout.write(usage() + '\n');
+    return 0;
   }
   const command = COMMANDS[name];
   if (!command) {
@@ -70,6 +75,13 @@ async function main(argv: string[]): Promise<number> {
 // User input is echoed in messages: its control characters are shown, not obeyed (terminalText.ts).
 guardTerminalOutput(process.stderr);
 guardTerminalOutput(process.stdout);
+
+// The reader of stdout went away (`cli generate ... | head -1`): nobody is left to tell, so stop
+// at once and quietly, as a pipeline expects; any other write error is a bug.
+process.stdout.on('error', (err: NodeJS.ErrnoException) => {
+  if (err.code === 'EPIPE') process.exit(0);
+  throw err;
+});
 
 main(process.argv.slice(2)).then(
   (code) => {

@@ -50,7 +50,7 @@ describe('cli feasibility', () => {
     expect(JSON.parse(bad.stdout)).toMatchObject({ verdict: 'invalid', margin: null });
     const multiplex = feasibility(['[43]23']);
     expect(multiplex.code).toBe(1);
-    expect(multiplex.stderr).toMatch(/UNSUPPORTED[\s\S]*multiplex/);
+    expect(multiplex.stdout).toMatch(/UNSUPPORTED[\s\S]*multiplex/);
   }, 60_000);
 
   it.each([

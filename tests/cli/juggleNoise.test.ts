@@ -78,20 +78,21 @@ describe('juggle and the execution noise', () => {
 
   it('says the noise in words, and the help says the default', async () => {
     expect(await juggle(['531', '--seconds', '1', '--controller', 'reference'])).toBe(0);
-    expect(err.join('')).toMatch(
+    expect(out.join('')).toMatch(
       /^531: SUSTAINED \(reference controller; human noise ×1, seed 0\)\n/,
     );
-    err = [];
+    expect(err).toEqual([]); // the report is on stdout; stderr is for errors and progress
+    out = [];
     await juggle(['531', '--seconds', '1', '--controller', 'reference', '--noise', '0.5']);
-    expect(err.join('')).toMatch(/^531: \w+ \(reference controller; human noise ×0\.5, seed 0\)\n/);
-    err = [];
+    expect(out.join('')).toMatch(/^531: \w+ \(reference controller; human noise ×0\.5, seed 0\)\n/);
+    out = [];
     await juggle(['531', '--seconds', '1', '--controller', 'reference', '--noise', '0']);
-    expect(err.join('')).toMatch(
+    expect(out.join('')).toMatch(
       /^531: SUSTAINED \(reference controller; perfect machine, no execution noise\)\n/,
     );
-    err = [];
+    out = [];
     expect(await juggle(['--help'])).toBe(0);
-    expect(err.join('')).toMatch(/--noise SCALE .*\n.*default 1 \(human\), 0 the perfect machine/);
+    expect(out.join('')).toMatch(/--noise SCALE .*\n.*default 1 \(human\), 0 the perfect machine/);
   });
 
   it('a tempo grid and a sweep name the noise in their summaries', async () => {
@@ -106,6 +107,6 @@ describe('juggle and the execution noise', () => {
         'reference',
       ]),
     );
-    expect(err.join('')).toMatch(/1 of 1 sustained 1 s \(100\.0 %; human noise ×1, seed 0\)\n/);
+    expect(out.join('')).toMatch(/1 of 1 sustained 1 s \(100\.0 %; human noise ×1, seed 0\)\n/);
   });
 });

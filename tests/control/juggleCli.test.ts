@@ -56,8 +56,10 @@ describe('cli juggle', () => {
   it('reports invalid notation with where it is before looking for policies, exit 1, no stack trace', () => {
     const r = juggle(['5a', '--policies', 'no/such/dir']);
     expect(r.code).toBe(1);
-    expect(r.stderr).toMatch(/INVALID/);
-    expect(r.stderr).toMatch(/not valid siteswap: .*characters \d+-\d+/);
+    // The verdict is the report (stdout); the carets under the bad spans are errors (stderr).
+    expect(r.stdout).toMatch(/^5a: INVALID/);
+    expect(r.stdout).toMatch(/not valid siteswap: .*characters \d+-\d+/);
+    expect(r.stderr).toMatch(/^ {2}5a\n {2}\^ +nothing lands on beat 0/);
     expect(r.stderr).not.toMatch(/\n\s+at /);
   });
 
@@ -104,7 +106,7 @@ describe('cli juggle', () => {
       expect(r.stderr).not.toMatch(/internal error/);
       const human = juggle(['3', '--seconds', '0.5', '--policies', dir]);
       expect(human.code).toBe(1);
-      expect(human.stderr).toMatch(
+      expect(human.stdout).toMatch(
         /^3: \w+ \(learned controller; human noise ×1, seed 0; the reference controller took over the catch at \d+\.\d\d s\)\n/,
       );
       // A tempo grid does not count the cell as sustained by the learned policies.

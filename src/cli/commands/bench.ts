@@ -152,7 +152,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   const quick = Boolean(flags.quick);
@@ -213,7 +213,7 @@ export async function run(argv: string[]): Promise<number> {
   if (flags.json) printJsonLine(result);
   else {
     const f = (x: number) => x.toFixed(1);
-    process.stderr.write(
+    process.stdout.write(
       [
         `full loop (pattern 7, ${loop.loopBalls} balls in play, ${controller} controller): ${f(loop.stepMicros)} µs/step, ${f(loop.realtimeFactor)}x real time`,
         `  policy query ${f(loop.policyMicros)} µs, physics ${f(loop.physicsMicros)} µs per step; fastest tenth of windows ${f(loop.stepMicrosP10)} µs/step; CPU stolen by the host meanwhile ${loop.cpuStealPercent === null ? 'unknown' : f(loop.cpuStealPercent) + ' %'}; a sleeping thread wakes in ${f(threadWakeMicros)} µs`,

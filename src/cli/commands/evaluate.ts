@@ -151,7 +151,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   const task = positional[0];
@@ -186,7 +186,7 @@ export async function run(argv: string[]): Promise<number> {
       ...(task === 'catch' ? summariseCatch(outcomes) : summariseThrow(outcomes)),
     };
     if (flags.json) printJsonLine(result);
-    else process.stderr.write(JSON.stringify(result, null, 2) + '\n');
+    else process.stdout.write(JSON.stringify(result, null, 2) + '\n');
     return 0;
   }
 
@@ -263,6 +263,6 @@ export async function run(argv: string[]): Promise<number> {
     writeFileSync(metaPath, JSON.stringify(metadata, null, 2) + '\n');
   }
   if (flags.json) printJsonLine(result);
-  else process.stderr.write(JSON.stringify(result, null, 2) + '\n');
+  else process.stdout.write(JSON.stringify(result, null, 2) + '\n');
   return 0;
 }

@@ -184,7 +184,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   if (positional.length !== 1)
@@ -212,7 +212,7 @@ export async function run(argv: string[]): Promise<number> {
     const parsed = parseSiteswap(pattern);
     if (!parsed.ok && !json) process.stderr.write(renderIssues(pattern, parsed.issues) + '\n');
     if (json) printJsonLine(early);
-    else process.stderr.write(humanReport(early) + '\n');
+    else process.stdout.write(humanReport(early) + '\n');
     return 1;
   }
   const t0 = performance.now();
@@ -236,7 +236,7 @@ export async function run(argv: string[]): Promise<number> {
   const report = await feasibilityReport(req, settings, (d, t) => bar.update(d, t));
   bar.end();
   if (json) printJsonLine(report);
-  else process.stderr.write(humanReport(report) + '\n');
+  else process.stdout.write(humanReport(report) + '\n');
   return 0;
 }
 
@@ -261,7 +261,7 @@ async function runBench(
     };
     if (json) printJsonLine(line);
     else
-      process.stderr.write(
+      process.stdout.write(
         `run ${i + 1}: ${r.wallSeconds.toFixed(2)} s wall, ${r.simSeconds.toFixed(0)} s simulated, margin ${line.margin}\n`,
       );
   }
@@ -279,7 +279,7 @@ async function runBench(
   };
   if (json) printJsonLine(summary);
   else
-    process.stderr.write(
+    process.stdout.write(
       `median ${summary.bench.medianWallSeconds.toFixed(2)} s (min ${summary.bench.minWallSeconds.toFixed(2)}, max ${summary.bench.maxWallSeconds.toFixed(2)}); policies loaded in ${loadSeconds.toFixed(2)} s\n`,
     );
   return 0;

@@ -46,7 +46,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   if (positional.length > 0) throw new UsageError(`unexpected argument "${positional[0]}"`, USAGE);
@@ -91,12 +91,16 @@ export async function run(argv: string[]): Promise<number> {
           state,
         });
       else process.stdout.write(`${p.text}${p.ground ? '' : `  (excited, state ${state})`}\n`);
+      // The reader went away (`| head`): stop searching; main.ts ends the process quietly.
+      return process.stdout.writable;
     },
   );
+  if (!process.stdout.writable) return 0;
   if (stopped === 'time')
     process.stderr.write(
       `stopped after ${budgetS} s (${nodes} search nodes), the listing incomplete: ${count} pattern${count === 1 ? '' : 's'} found so far; raise --budget-s to search longer\n`,
     );
+  // The count goes to stderr so that the listing on stdout pipes as it is, one pattern a line.
   else if (!flags.json)
     process.stderr.write(
       `${count} ${filter === 'all' ? '' : filter + ' '}pattern${count === 1 ? '' : 's'} with ${balls} balls, max throw ${maxThrow}, period ${period}\n`,

@@ -107,7 +107,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   const sweep = flags['sweep-max-throw'] !== undefined || flags['sweep-max-period'] !== undefined;
@@ -189,7 +189,7 @@ export async function run(argv: string[]): Promise<number> {
   const early = notationVerdict({ patterns: positional, controller, options });
   if (early) {
     if (json) printJsonLine(early);
-    else process.stderr.write(humanReport(early) + '\n');
+    else process.stdout.write(humanReport(early) + '\n');
     return 1;
   }
   const loaded = await controllerPolicies(controller, String(flags.policies));
@@ -215,7 +215,7 @@ export async function run(argv: string[]): Promise<number> {
   if (grid) return runTempoGrid(positional, periods!, dwells!, seconds, request, json);
   const report = await judgeJuggle({ ...request, patterns: positional, totalS: seconds });
   if (json) printJsonLine(report);
-  else process.stderr.write(humanReport(report) + '\n');
+  else process.stdout.write(humanReport(report) + '\n');
   return sustainedAsAsked(report) ? 0 : 1;
 }
 
@@ -235,7 +235,7 @@ async function runSweep(
     if (ok) sustained++;
     else failures.push({ pattern, verdict: r.verdict, reason: lastReason(r) });
     if (json) printJsonLine(r);
-    else process.stderr.write(`${pattern}: ${r.verdict}${ok ? '' : ` - ${lastReason(r)}`}\n`);
+    else process.stdout.write(`${pattern}: ${r.verdict}${ok ? '' : ` - ${lastReason(r)}`}\n`);
   }
   const summary = {
     sweep: {
@@ -252,7 +252,7 @@ async function runSweep(
   };
   if (json) printJsonLine(summary);
   else
-    process.stderr.write(
+    process.stdout.write(
       `${sustained} of ${patterns.length} sustained ${seconds} s (${(100 * summary.sweep.fraction).toFixed(1)} %; ${noiseWords(request.options.noiseScale, request.options.seed)})\n`,
     );
   return failures.length === 0 ? 0 : 1;

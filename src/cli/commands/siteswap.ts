@@ -64,7 +64,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   const maxLength = flags['max-length'] as number | undefined;

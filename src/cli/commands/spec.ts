@@ -22,7 +22,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   if (positional.length > 0) {
@@ -32,9 +32,10 @@ export async function run(argv: string[]): Promise<number> {
   const path = String(flags.out);
   const spec = currentEnvSpec();
   const text = envSpecText(spec);
-  const say = (line: string, obj: Record<string, unknown>) => {
+  // A failure (missing, stale, unreadable, unwritable) is an error; success is the report.
+  const say = (line: string, obj: { ok: boolean } & Record<string, unknown>) => {
     if (flags.json) printJsonLine(obj);
-    else process.stderr.write(line + '\n');
+    else (obj.ok ? process.stdout : process.stderr).write(line + '\n');
   };
   if (flags.check) {
     if (!existsSync(path)) {

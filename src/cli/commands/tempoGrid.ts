@@ -75,7 +75,7 @@ export async function runTempoGrid(
         cells.push(cell);
         if (json) printJsonLine({ ...r, withinReach });
         else
-          process.stderr.write(
+          process.stdout.write(
             `${pattern} period ${handPeriodS} dwell ${dwellRatio}: ${r.verdict}${withinReach ? '' : ' (beyond reach)'}\n`,
           );
       }
@@ -99,7 +99,7 @@ export async function runTempoGrid(
   };
   if (json) printJsonLine(summary);
   else
-    process.stderr.write(
+    process.stdout.write(
       `${sustained.length} of ${reachable.length} cells within reach sustained ${seconds} s (${(100 * summary.grid.fraction).toFixed(1)} %; ${noiseWords(request.options.noiseScale, request.options.seed)})\n`,
     );
   return summary.grid.failures.length === 0 ? 0 : 1;

@@ -27,7 +27,7 @@ export async function run(argv: string[]): Promise<number> {
     USAGE,
   );
   if (flags.help) {
-    process.stderr.write(USAGE + '\n');
+    process.stdout.write(USAGE + '\n');
     return 0;
   }
   if (positional.length !== 2)
