@@ -78,6 +78,7 @@ describe('npm pack', () => {
   it('ships the built library, its declarations and the element, and nothing else', () => {
     for (const path of [
       'package.json',
+      'LICENSE',
       'dist-lib/siteswap.js',
       'dist-lib/types/siteswap/index.d.ts',
       'dist-lib/cascade-juggler.js',
