@@ -62,6 +62,9 @@ def machine_description() -> dict:
         "os": platform.platform(),
         "python": platform.python_version(),
         "torch": th.__version__,
+        # The kernels' instruction set, pinned for reproducibility (cascade_train/__init__.py).
+        "torchCpuCapability": th.backends.cpu.get_cpu_capability(),
+        "mklCbwr": os.environ.get("MKL_CBWR"),
         "stableBaselines3": stable_baselines3.__version__,
     }
 
