@@ -3,9 +3,22 @@
 // noise (execution noise, × the human default; default 1), seed, speed, trails, controller
 // (learned|reference) and policies (URL of a folder with catch/throw .onnx).
 // A second badge shows the pattern's robustness margin against execution noise ("1.3×").
+// Past the page's WebGL budget (contextBudget.ts), or when the browser takes its context, an
+// element draws the flat 2-D view instead and says so in its notice.
 import type { AppSettings } from '../ui/runtime/urlState';
+import { FlatView } from '../view/flatView';
+import { JugglerView } from '../view/jugglerView';
+import type { SceneView } from '../view/sceneView';
+import { pageContextBudget, type ContextLease } from './contextBudget';
 import { elementBadge, elementSettings, SETTING_ATTRIBUTES } from './elementState';
 import { MiniJuggler } from './miniJuggler';
+
+/** The notice of an element drawing flat because the page has no WebGL context to spare. */
+export const NO_CONTEXT_NOTICE =
+  '3-D view unavailable: too many WebGL contexts on this page; showing the flat front view.';
+/** The notice when the browser gives no WebGL context at all. */
+export const NO_WEBGL_NOTICE =
+  '3-D view unavailable: this browser gave no WebGL context; showing the flat front view.';
 
 const SHADOW_CSS = `
 :host { display: inline-block; position: relative; width: 480px; height: 360px; }
@@ -28,6 +41,12 @@ export class CascadeJugglerElement extends HTMLElement {
   private readonly marginBadge: HTMLElement;
   private readonly noticeBox: HTMLElement;
   private restartQueued = false;
+  /** The WebGL context this element holds, if any (given back on each restart and on removal). */
+  private lease: ContextLease | null = null;
+  /** The browser took this element's context once: it stays flat from then on. */
+  private contextTaken = false;
+  /** Counts starts and removals, so a late event of an old canvas is ignored. */
+  private generation = 0;
 
   constructor() {
     super();
@@ -59,8 +78,11 @@ export class CascadeJugglerElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.generation++;
     this.juggler?.dispose();
     this.juggler = null;
+    this.lease?.release();
+    this.lease = null;
   }
 
   attributeChangedCallback(): void {
@@ -78,11 +100,65 @@ export class CascadeJugglerElement extends HTMLElement {
     return this.juggler?.runner.frames ?? 0;
   }
 
+  /** What draws the juggler: 'webgl' (three.js), or 'flat' (Canvas 2D, no context to be had). */
+  get renderer(): 'webgl' | 'flat' | null {
+    const view = this.juggler?.runner.view;
+    return view instanceof FlatView ? 'flat' : view ? 'webgl' : null;
+  }
+
+  /**
+   * The view for a fresh canvas: three.js while the page's budget lends a context, else flat with
+   * `say` told why. A context the browser takes later restarts this element flat.
+   */
+  private viewMaker(
+    settings: AppSettings,
+    say: (message: string) => void,
+  ): (canvas: HTMLCanvasElement) => SceneView {
+    const generation = this.generation;
+    const flat = (canvas: HTMLCanvasElement): SceneView =>
+      new FlatView(canvas, { mode: settings.view, trails: settings.trails });
+    const lease = this.contextTaken ? null : pageContextBudget.acquire();
+    this.lease = lease;
+    if (!lease) {
+      say(NO_CONTEXT_NOTICE);
+      return flat;
+    }
+    return (canvas) => {
+      let view: JugglerView;
+      try {
+        view = new JugglerView(canvas, { mode: settings.view, trails: settings.trails });
+      } catch {
+        // No context at all (WebGL off or unsupported): the canvas is still free for 2D.
+        lease.release();
+        this.lease = null;
+        say(NO_WEBGL_NOTICE);
+        return flat(canvas);
+      }
+      canvas.addEventListener('webglcontextlost', () => {
+        // Our own dispose (a restart, a removal) loses the context too: only a loss while this
+        // start is current is the browser's doing.
+        if (generation !== this.generation) return;
+        lease.lost();
+        this.lease = null;
+        this.contextTaken = true;
+        this.restart();
+      });
+      return view;
+    };
+  }
+
   private restart(): void {
+    this.generation++;
     this.juggler?.dispose();
+    this.lease?.release();
+    this.lease = null;
     this.noticeBox.textContent = '';
     const { settings, notices } = this.settings();
     if (notices.length) this.noticeBox.textContent = notices.join(' ');
+    const say = (m: string): void => {
+      this.noticeBox.textContent = `${this.noticeBox.textContent ?? ''} ${m}`.trim();
+    };
+    const makeView = this.viewMaker(settings, say);
     const policies = this.getAttribute('policies');
     const base = policies === null ? null : policies.endsWith('/') ? policies : `${policies}/`;
     // A fresh canvas per start, so no WebGL state carries over from the previous juggler.
@@ -93,9 +169,7 @@ export class CascadeJugglerElement extends HTMLElement {
       canvas,
       settings,
       {
-        notice: (m) => {
-          this.noticeBox.textContent = `${this.noticeBox.textContent ?? ''} ${m}`.trim();
-        },
+        notice: say,
         controller: (kind, detail, loading, replaced) => {
           this.badge.textContent = elementBadge(kind, replaced);
           this.badge.title = detail;
@@ -108,6 +182,7 @@ export class CascadeJugglerElement extends HTMLElement {
       },
       base,
       false,
+      makeView,
     );
     canvas.setAttribute('aria-label', `Juggler performing ${this.juggler.pattern}`);
   }

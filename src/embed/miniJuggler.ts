@@ -17,6 +17,7 @@ import { defaultFeasibilitySettings } from '../control/feasibilityReport';
 import { startFeasibility, type FeasibilityRun } from '../ui/runtime/feasibilityPool';
 import { loadLearnedController } from '../ui/runtime/policyLoader';
 import { DEFAULT_SETTINGS, type AppSettings } from '../ui/runtime/urlState';
+import type { SceneView } from '../view/sceneView';
 import { takeOverRoles } from './elementState';
 
 export interface MiniJugglerHooks {
@@ -51,6 +52,8 @@ export class MiniJuggler {
   /** The pattern juggled, parsed once (null only if even the default were not valid). */
   private readonly juggled: Pattern | null;
   private marginRun: FeasibilityRun | null = null;
+  /** Set by dispose(): a load that finishes later says nothing (a restart replaced this juggler). */
+  private disposed = false;
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -60,6 +63,8 @@ export class MiniJuggler {
     private readonly policiesBase: string | null,
     /** The folder has the app build's manifest.json (not so for a folder copied onto a docs site). */
     private readonly hasManifest = true,
+    /** Makes the view (default: the three.js view); the element passes its WebGL or flat choice. */
+    makeView?: (canvas: HTMLCanvasElement) => SceneView,
   ) {
     this.settings = { ...settings };
     this.runner = new JugglerRunner(canvas, {
@@ -72,6 +77,7 @@ export class MiniJuggler {
         this.takeOver(f.events);
       },
       onError: (m) => hooks.notice(m),
+      makeView,
     });
     this.juggled = this.choosePattern();
     this.start();
@@ -143,11 +149,14 @@ export class MiniJuggler {
   private async loadLearned(base: string): Promise<void> {
     this.hooks.controller('reference', 'loading learned policies…', true, []);
     const result = await loadLearnedController(base, () => {}, this.hasManifest);
+    if (this.disposed) return;
     if (result.ok) {
       this.learned = result.controller;
       this.start();
       this.hooks.controller('learned', '', false, []);
     } else {
+      // The reason in words where the user looks (the badge's tooltip alone hid it).
+      this.hooks.notice(`${result.message} The reference controller juggles instead.`);
       this.hooks.controller('reference', result.message, false, []);
     }
   }
@@ -182,6 +191,7 @@ export class MiniJuggler {
   }
 
   dispose(): void {
+    this.disposed = true;
     this.marginRun?.cancel();
     this.marginRun = null;
     this.runner.dispose();

@@ -4,18 +4,14 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { BALL_DROPPED, BALL_STORED, type SceneSnapshot } from '../sim/snapshot';
+import { FrontFrame } from './frontFrame';
+import type { SceneView, ViewMode } from './sceneView';
 import { TrailBuffer } from './trailBuffer';
 
-export type ViewMode = '2d' | '3d';
+export type { ViewMode } from './sceneView';
 
 /** Radius of the drawn arm links, metres (drawing only; the physics has its own shapes). */
 const ARM_RADIUS_M = 0.035;
-/** Smallest height the 2D view shows, metres: the juggler's body plus a margin. */
-const MIN_VIEW_HEIGHT_M = 2.1;
-/** Margin kept above the highest ball in the 2D view, metres. */
-const VIEW_TOP_MARGIN_M = 0.3;
-/** How fast the 2D view zooms to follow the balls, per second (exponential smoothing rate). */
-const VIEW_FOLLOW_RATE_PER_S = 2;
 /** Points kept per trail (about 0.5 s at 60 frames a second). */
 const TRAIL_POINTS = 32;
 /** Drawn torso thickness and its gap behind the arms' plane, metres (drawing only). */
@@ -38,7 +34,7 @@ function webGlRenderer(canvas: HTMLCanvasElement): THREE.WebGLRenderer {
   return new THREE.WebGLRenderer({ canvas, antialias: true });
 }
 
-export class JugglerView {
+export class JugglerView implements SceneView {
   readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly ortho = new THREE.OrthographicCamera(-1, 1, 1, -1, -10, 10);
@@ -57,9 +53,8 @@ export class JugglerView {
   private torsoKey = '';
   private mode: ViewMode;
   private showTrails: boolean;
-  /** Current top of the 2D view, metres (smoothed towards what the balls need). */
-  private viewTopM = MIN_VIEW_HEIGHT_M;
-  private lastTimeS = 0;
+  /** The 2D view's window (shared with the flat view). */
+  private readonly frontFrame = new FrontFrame();
   private width = 1;
   private height = 1;
 
@@ -117,7 +112,9 @@ export class JugglerView {
   }
 
   /** Takes over `other`'s 3D camera (position and orbit target), so an export shows the same angle. */
-  copyCameraFrom(other: JugglerView): void {
+  copyCameraFrom(other: SceneView): void {
+    // A flat view (no WebGL) has no 3D camera: keep this view's default.
+    if (!(other instanceof JugglerView)) return;
     this.perspective.position.copy(other.perspective.position);
     this.controls.target.copy(other.controls.target);
     this.controls.update();
@@ -275,28 +272,11 @@ export class JugglerView {
 
   /** Keep the whole juggler and every airborne ball in the orthographic view, metres. */
   private fit2d(snap: SceneSnapshot): void {
-    let top = MIN_VIEW_HEIGHT_M;
-    let halfWidth = 1.0;
-    for (let i = 0; i < snap.ballCount; i++) {
-      if (snap.ballState[i] === BALL_STORED) continue;
-      top = Math.max(top, snap.balls[i * 4 + 1] + VIEW_TOP_MARGIN_M);
-      halfWidth = Math.max(halfWidth, Math.abs(snap.balls[i * 4]) + VIEW_TOP_MARGIN_M);
-    }
-    const dt = Math.min(0.1, Math.max(0, snap.timeS - this.lastTimeS));
-    this.lastTimeS = snap.timeS;
-    // Zoom out at once (never lose a ball), zoom back in slowly.
-    if (top > this.viewTopM) this.viewTopM = top;
-    else this.viewTopM += (top - this.viewTopM) * (1 - Math.exp(-VIEW_FOLLOW_RATE_PER_S * dt));
-    const bottom = -0.1;
-    const viewH = this.viewTopM - bottom;
-    const aspect = this.width / this.height;
-    const halfW = Math.max(halfWidth, (viewH * aspect) / 2);
-    const halfH = Math.max(viewH / 2, halfW / aspect);
-    const centreY = bottom + halfH;
-    this.ortho.left = -halfW;
-    this.ortho.right = halfW;
-    this.ortho.top = centreY + halfH;
-    this.ortho.bottom = centreY - halfH;
+    const b = this.frontFrame.update(snap, this.width, this.height);
+    this.ortho.left = b.left;
+    this.ortho.right = b.right;
+    this.ortho.top = b.top;
+    this.ortho.bottom = b.bottom;
     this.ortho.updateProjectionMatrix();
   }
 }

@@ -114,6 +114,20 @@ ${elements}
     `<cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>
 <cascade-juggler pattern="3" view="2d" ${small}></cascade-juggler>`,
   );
+  // A docs page of 24 demos, all in view at once: more than Chromium's 16 WebGL contexts.
+  elementPage(
+    'many.html',
+    Array.from(
+      { length: 24 },
+      (_, i) =>
+        `<cascade-juggler pattern="${['3', '441', '531'][i % 3]}" view="${i % 2 ? '3d' : '2d'}" style="width:150px;height:110px"></cascade-juggler>`,
+    ).join('\n'),
+  );
+  // A policies folder that is not there: the element says why it juggles on the reference.
+  elementPage(
+    'missing-policies.html',
+    `<cascade-juggler pattern="3" view="2d" policies="./no-such-policies/" ${small}></cascade-juggler>`,
+  );
   // A plain HTML page as on a docs site: the README's snippet, nothing else.
   writeFileSync(
     join(libDir, 'index.html'),
@@ -372,6 +386,69 @@ describe('embedding', () => {
     expect(pixelSummary(decodePng(png)).nonBackgroundFraction).toBeGreaterThan(0.02);
     expect(warnings).toEqual([]);
     expect(b.errors.slice(errorsBefore)).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('<cascade-juggler> on a crowded or broken docs page', () => {
+  it('24 elements on one page all draw; those past the WebGL budget draw flat and say so', async () => {
+    const page = await b.context.newPage();
+    const warnings: string[] = [];
+    page.on('console', (m) => {
+      if (m.text().includes('Too many active WebGL contexts')) warnings.push(m.text());
+    });
+    await page.goto(`${docsUrl}many.html`);
+    for (let i = 0; i < 24; i++) await waitElementFrames(page, i, 5);
+    const states = await page.evaluate(() =>
+      [...document.querySelectorAll('cascade-juggler')].map((e) => {
+        const el = e as unknown as { renderer: string | null };
+        const canvas = e.shadowRoot?.querySelector('canvas');
+        return {
+          renderer: el.renderer,
+          lost: el.renderer === 'webgl' ? canvas?.getContext('webgl2')?.isContextLost() : false,
+          notice: e.shadowRoot?.querySelector('.notice')?.textContent ?? '',
+        };
+      }),
+    );
+    expect(states.filter((s) => s.renderer === 'webgl').length).toBeGreaterThanOrEqual(8);
+    expect(states.filter((s) => s.renderer === 'flat').length).toBeGreaterThan(0);
+    for (const s of states) {
+      expect(s.lost).toBe(false);
+      expect(s.notice).toBe(
+        s.renderer === 'flat'
+          ? '3-D view unavailable: too many WebGL contexts on this page; showing the flat front view.'
+          : '',
+      );
+    }
+    // Every one of them shows a juggler (none left blank by a context the browser took).
+    await page.screenshot({ path: join(RESULTS_DIR, 'custom-element-24.png') });
+    const els = page.locator('cascade-juggler');
+    for (let i = 0; i < 24; i++) {
+      const png = await els.nth(i).screenshot();
+      expect(pixelSummary(decodePng(png)).nonBackgroundFraction, `element ${i}`).toBeGreaterThan(
+        0.02,
+      );
+    }
+    expect(warnings).toEqual([]);
+    await page.close();
+  });
+
+  it('policies that fail to load: the notice gives the reason, not only the tooltip', async () => {
+    const page = await b.context.newPage();
+    await page.goto(`${docsUrl}missing-policies.html`);
+    await page.waitForFunction(
+      () =>
+        document
+          .querySelector('cascade-juggler')
+          ?.shadowRoot?.querySelector('.badge')
+          ?.getAttribute('data-loading') === 'false',
+      null,
+      { timeout: 30_000 },
+    );
+    expect(await shadowText(page, 0, '.badge')).toBe('reference');
+    const notice = await shadowText(page, 0, '.notice');
+    expect(notice).toMatch(/^Learned policies not loaded: .*no-such-policies\/.+/);
+    expect(notice).toMatch(/The reference controller juggles instead\.$/);
     await page.close();
   });
 });

@@ -5,6 +5,7 @@ import type { SessionOptions } from '../../control/session';
 import type { SceneSnapshot } from '../../sim/snapshot';
 import type { Pattern } from '../../siteswap/types';
 import { JugglerView } from '../../view/jugglerView';
+import type { SceneView } from '../../view/sceneView';
 import { BallColours } from '../runtime/ballColours';
 import { stepOfFrame, type ExportPlan } from './exportSettings';
 import { createSession, type Controller } from '../runtime/jugglerFactory';
@@ -19,7 +20,7 @@ export interface ClipSource {
   /** The controller driving the live juggler (learned or reference). */
   controller(): Controller;
   /** The live view: its mode, trails and 3D camera are copied. */
-  view(): JugglerView;
+  view(): SceneView;
   trails(): boolean;
   /** The scene on screen now and its ball colours (for the PNG), or null. */
   liveFrame(): { snapshot: SceneSnapshot; colours: readonly number[] } | null;

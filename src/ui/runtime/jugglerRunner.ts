@@ -2,7 +2,8 @@
 // steps from a StepClock (never a frame delta into physics), then one render of the snapshot.
 import type { JugglerSession, SessionEvent, SessionStats } from '../../control/session';
 import type { SceneSnapshot } from '../../sim/snapshot';
-import { JugglerView, type JugglerViewOptions, type ViewMode } from '../../view/jugglerView';
+import { JugglerView, type JugglerViewOptions } from '../../view/jugglerView';
+import type { SceneView, ViewMode } from '../../view/sceneView';
 import { StepClock } from './stepClock';
 
 /** Frame work times kept for the benchmark (about 10 s at 60 frames a second). */
@@ -28,10 +29,15 @@ export interface RunnerOptions {
   onError?: (message: string) => void;
   /** Makes the view's renderer (default WebGL; tests pass a fake). */
   renderer?: JugglerViewOptions['renderer'];
+  /**
+   * Makes the view instead (default: the three.js view on `canvas`); <cascade-juggler> passes the
+   * flat Canvas 2D view when it has no WebGL context to spare.
+   */
+  makeView?: (canvas: HTMLCanvasElement) => SceneView;
 }
 
 export class JugglerRunner {
-  readonly view: JugglerView;
+  readonly view: SceneView;
   private session: JugglerSession | null = null;
   private readonly clock = new StepClock();
   private paused = false;
@@ -54,11 +60,13 @@ export class JugglerRunner {
     private readonly canvas: HTMLCanvasElement,
     private readonly options: RunnerOptions,
   ) {
-    this.view = new JugglerView(canvas, {
-      mode: options.mode,
-      trails: options.trails,
-      renderer: options.renderer,
-    });
+    this.view = options.makeView
+      ? options.makeView(canvas)
+      : new JugglerView(canvas, {
+          mode: options.mode,
+          trails: options.trails,
+          renderer: options.renderer,
+        });
     this.speed = options.speed;
     const fit = (): void => this.view.resize(canvas.clientWidth, canvas.clientHeight);
     fit();
