@@ -58,6 +58,21 @@ describe('SessionLifecycle', () => {
     expect(seen.followed).toHaveLength(1);
   });
 
+  it('Enter on the pattern juggled now is no switch (no "3 -> 3")', async () => {
+    const { seen, juggler } = lifecycle('3');
+    juggler.restart();
+    const session = juggler.session!;
+    for (let i = 0; i < 150; i++) await session.step();
+    session.drainEvents();
+    juggler.switchTo(parsed('3'));
+    for (let i = 0; i < 150; i++) await session.step();
+    const changes = session.drainEvents().filter((e) => e.kind === 'pattern');
+    expect(changes.map((e) => e.message)).toEqual([]);
+    expect(juggler.session).toBe(session);
+    expect(seen.followed).toEqual([]);
+    expect(seen.notices).toEqual([]);
+  });
+
   it('says why a switch is refused', () => {
     const { seen, juggler } = lifecycle('3');
     juggler.restart();

@@ -109,7 +109,10 @@ export class SessionLifecycle {
     return d.ok ? d.value : null;
   }
 
-  /** Switches the running juggler to `pattern` with transition throws (starts it when none runs). */
+  /**
+   * Switches the running juggler to `pattern` with transition throws (starts it when none runs);
+   * the pattern it juggles already is no switch.
+   */
   switchTo(pattern: Pattern): void {
     const session = this.current;
     if (!session) {
@@ -118,6 +121,8 @@ export class SessionLifecycle {
       this.restart();
       return;
     }
+    // Enter on the pattern juggled now: nothing to switch (the director would report "3 -> 3").
+    if (pattern.normalized === session.currentPattern().normalized) return;
     const r = session.setPattern(pattern);
     if (!r.ok) {
       this.hooks.notice(`Cannot switch to “${pattern.input}” while juggling: ${r.message}`);

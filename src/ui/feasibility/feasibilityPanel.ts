@@ -1,6 +1,7 @@
 // What the page shows about the juggle: the pattern's facts and the director's verdict line, the
 // ladder diagram with its playhead, ball colours by orbit, the live counts and throw errors, the
-// velocity plot, the first drop's diagnosis and the latest pattern change.
+// velocity plot, the first drop's diagnosis and the latest pattern change. The figures, plot and
+// first drop are the current pattern's: they start again at each switch (patternStats.ts).
 import type { BeatClock } from '../../control/director/clock';
 import { noiseWords } from '../../control/executionNoise';
 import type { SessionEvent } from '../../control/session';
@@ -10,6 +11,7 @@ import { BallColours } from '../runtime/ballColours';
 import { byId, svgById } from '../widgets/dom';
 import type { RunnerFrame } from '../runtime/jugglerRunner';
 import { LadderDiagram } from '../widgets/ladderDiagram';
+import { PatternStats } from './patternStats';
 import { VelocityPlot } from './velocityPlot';
 
 /** Seconds between refreshes of the live figures (the DOM need not change every frame). */
@@ -26,23 +28,24 @@ export class FeasibilityPanel {
   private firstDropShown = false;
   /** The execution noise the session juggles with (the verdict line says it). */
   private noise = { noiseScale: 0, seed: 0 };
+  /** The live figures since the latest pattern change. */
+  private readonly stats = new PatternStats();
 
   /** A fresh session on `pattern` with this noise: facts, ladder and playhead, and empty books. */
   started(pattern: Pattern, noise: { noiseScale: number; seed: number }): void {
     this.noise = { noiseScale: noise.noiseScale, seed: noise.seed };
     this.showPattern(pattern);
     this.colours.reset();
-    this.plot.clear();
-    this.firstDropShown = false;
-    byId('f-drop').textContent = '';
+    this.newFigures();
     this.playheadKnown = true;
     this.ladder.showPlayhead(true);
     byId('f-change').textContent = '';
   }
 
-  /** The running session now juggles `pattern`. */
+  /** The running session now juggles `pattern`: its figures start at zero. */
   followed(pattern: Pattern): void {
     this.showPattern(pattern);
+    this.newFigures();
     // The new pattern starts at a beat the session does not report, so hide the playhead.
     this.playheadKnown = false;
     this.ladder.showPlayhead(false);
@@ -50,6 +53,7 @@ export class FeasibilityPanel {
 
   /** One session event: throws feed the plot, the first drop and pattern changes are shown. */
   event(e: SessionEvent): void {
+    this.stats.event(e);
     if (e.kind === 'throw' && e.wanted && e.achieved) this.plot.add(e.wanted, e.achieved);
     if (e.kind === 'drop' && !this.firstDropShown) {
       byId('f-drop').textContent = e.message;
@@ -69,8 +73,8 @@ export class FeasibilityPanel {
     )
       return;
     this.lastPanelS = frame.snapshot.timeS;
-    const s = frame.stats;
-    byId('f-time').textContent = `${s.simSeconds.toFixed(1)} s`;
+    byId('f-time').textContent = `${frame.stats.simSeconds.toFixed(1)} s`;
+    const s = this.stats.figures();
     byId('f-counts').textContent = `${s.throws} / ${s.catches}`;
     byId('f-drops').textContent =
       s.drops === 0 ? '0' : `${s.drops} (first at ${(s.firstDropAt ?? 0).toFixed(2)} s)`;
@@ -79,6 +83,16 @@ export class FeasibilityPanel {
         ? '—'
         : `mean ${(100 * s.throwVelocityError.mean).toFixed(1)} %, max ${(100 * s.throwVelocityError.max).toFixed(1)} %`;
     this.plot.draw();
+  }
+
+  /** The figures, plot and first drop start again (a fresh session, or a pattern change). */
+  private newFigures(): void {
+    this.stats.begin();
+    this.plot.clear();
+    this.firstDropShown = false;
+    byId('f-drop').textContent = '';
+    // Shown at once, not at the next refresh: no old pattern's figures under the new one.
+    this.lastPanelS = -Infinity;
   }
 
   private showPattern(pattern: Pattern): void {
