@@ -209,6 +209,41 @@ describe('export', () => {
     await page.close();
   });
 
+  it('a click while a PNG saves is not answered by that PNG’s late "Saved"', async () => {
+    const page = await openApp(b, '?pattern=3&controller=reference');
+    await waitFrames(page, 10);
+    await setForm(page, { width: '160', height: '120', seconds: '1', fps: '10' });
+    const [file, during] = await Promise.all([
+      page.waitForEvent('download', { timeout: 60_000 }),
+      page.evaluate(() => {
+        const said: string[] = [];
+        const box = document.getElementById('export-status')!;
+        new MutationObserver(() => said.push(box.textContent ?? '')).observe(box, {
+          childList: true,
+          characterData: true,
+          subtree: true,
+        });
+        (globalThis as unknown as { said: string[] }).said = said;
+        const gif = document.getElementById('export-gif') as HTMLButtonElement;
+        document.getElementById('export-png')!.click();
+        // The next click, with a bad width, in the same task: the PNG is still being encoded.
+        (document.getElementById('export-width') as HTMLInputElement).value = '99999';
+        gif.click();
+        return { gifDisabled: gif.disabled };
+      }),
+    ]);
+    expect(file.suggestedFilename()).toBe('cascade-3-160x120.png');
+    expect(during.gifDisabled).toBe(true);
+    await expect(status(page).textContent()).resolves.toMatch(/^Saved cascade-3-160x120\.png/);
+    // No sentence was shown and then replaced by the late "Saved".
+    const said = await page.evaluate(() =>
+      (globalThis as unknown as { said: string[] }).said.filter((t) => t !== ''),
+    );
+    expect(said).toEqual([expect.stringMatching(/^Saved cascade-3-160x120\.png/)]);
+    await expect(page.getByRole('button', { name: 'Save GIF' }).isDisabled()).resolves.toBe(false);
+    await page.close();
+  });
+
   it('silly values give one sentence naming the field, and no file', async () => {
     const errorsBefore = b.errors.length;
     const page = await openApp(b, '?pattern=3&controller=reference');

@@ -6,6 +6,7 @@ import {
   exportFileName,
   gifDelaysCs,
   planExport,
+  savedClipSentence,
   stepOfFrame,
   type ExportFormValues,
 } from '../../src/ui/export/exportSettings';
@@ -93,5 +94,20 @@ describe('exportFileName', () => {
     );
     expect(exportFileName('531', plan, 'png')).toBe('cascade-531-480x360.png');
     expect(exportFileName('/:?', plan, 'png')).toBe('cascade-pattern-480x360.png');
+  });
+});
+
+describe('savedClipSentence', () => {
+  it('counts frames in words: "1 frame", "2 frames"', () => {
+    const one = planExport('gif', { width: '64', height: '64', seconds: '0.1', fps: '10' });
+    if (!one.ok) throw new Error(one.message);
+    expect(one.plan.frames).toBe(1);
+    expect(savedClipSentence('a.gif', one.plan, 3000)).toBe(
+      'Saved a.gif (1 frame at 10 per second, 3 KB).',
+    );
+    const plan = { widthPx: 64, heightPx: 64, fps: 25, frames: 2 };
+    expect(savedClipSentence('b.webm', plan, 2 * 1024 * 1024, 'VP9')).toBe(
+      'Saved b.webm (2 frames at 25 per second, VP9, 2.0 MB).',
+    );
   });
 });

@@ -9,6 +9,8 @@ import {
   DEFAULT_EXPORT_FORM,
   exportFileName,
   planExport,
+  savedClipSentence,
+  sizeText,
   type ExportFormValues,
   type ExportKind,
   type ExportPlan,
@@ -39,12 +41,6 @@ function save(blob: Blob, name: string): void {
   link.remove();
   // The download has its own reference by then; the delay only covers slow browsers.
   setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
-
-function sizeText(bytes: number): string {
-  return bytes >= 1024 * 1024
-    ? `${(bytes / 1024 / 1024).toFixed(1)} MB`
-    : `${Math.max(1, Math.round(bytes / 1024))} KB`;
 }
 
 export class ExportPanel {
@@ -107,12 +103,23 @@ export class ExportPanel {
     const plan = planned.plan;
     const pattern = this.source.pattern()?.input ?? 'pattern';
     if (kind === 'png') {
-      await this.finish(async () => {
-        const blob = await renderSnapshotPng(this.source, plan.widthPx, plan.heightPx);
-        const name = exportFileName(pattern, plan, 'png');
-        save(blob, name);
-        return `Saved ${name} (${sizeText(blob.size)}).`;
-      });
+      // One export at a time, a snapshot too: a click meanwhile would have its message (a field's
+      // error) replaced by this one's late "Saved".
+      this.running = new AbortController();
+      this.setButtonsDisabled(true);
+      try {
+        await this.finish(async () => {
+          const blob = await renderSnapshotPng(this.source, plan.widthPx, plan.heightPx);
+          const name = exportFileName(pattern, plan, 'png');
+          save(blob, name);
+          return `Saved ${name} (${sizeText(blob.size)}).`;
+        });
+      } finally {
+        this.running = null;
+        this.setButtonsDisabled(false);
+        // A disabled button loses focus: give it back to the one used.
+        if (document.activeElement === document.body) byId(BUTTONS.png).focus();
+      }
       return;
     }
     const controller = new AbortController();
@@ -158,8 +165,7 @@ export class ExportPanel {
   ): string {
     const name = exportFileName(pattern, plan, extension);
     save(blob, name);
-    const how = codec ? `, ${codec}` : '';
-    return `Saved ${name} (${plan.frames} frames at ${plan.fps} per second${how}, ${sizeText(blob.size)}).`;
+    return savedClipSentence(name, plan, blob.size, codec);
   }
 
   /** Runs one export and says how it ended, in one sentence. */
@@ -175,8 +181,12 @@ export class ExportPanel {
     }
   }
 
+  private setButtonsDisabled(disabled: boolean): void {
+    for (const id of Object.values(BUTTONS)) byId<HTMLButtonElement>(id).disabled = disabled;
+  }
+
   private setBusy(busy: boolean, kind: ExportKind): void {
-    for (const id of Object.values(BUTTONS)) byId<HTMLButtonElement>(id).disabled = busy;
+    this.setButtonsDisabled(busy);
     this.progressBox.hidden = !busy;
     this.progress.value = 0;
     this.progressText.textContent = '';

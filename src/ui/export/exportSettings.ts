@@ -118,3 +118,22 @@ export function exportFileName(pattern: string, plan: ExportPlan, extension: str
   const clip = extension === 'png' ? '' : `-${plan.frames}f`;
   return `cascade-${safe}-${plan.widthPx}x${plan.heightPx}${clip}.${extension}`;
 }
+
+/** Size of a saved file in words: "34 KB", "1.2 MB". */
+export function sizeText(bytes: number): string {
+  return bytes >= 1024 * 1024
+    ? `${(bytes / 1024 / 1024).toFixed(1)} MB`
+    : `${Math.max(1, Math.round(bytes / 1024))} KB`;
+}
+
+/** The status sentence after a clip is saved: "Saved x.gif (1 frame at 10 per second, 3 KB)." */
+export function savedClipSentence(
+  name: string,
+  plan: ExportPlan,
+  bytes: number,
+  codec?: string,
+): string {
+  const frames = `${plan.frames} frame${plan.frames === 1 ? '' : 's'}`;
+  const how = codec ? `, ${codec}` : '';
+  return `Saved ${name} (${frames} at ${plan.fps} per second${how}, ${sizeText(bytes)}).`;
+}
