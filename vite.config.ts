@@ -3,7 +3,7 @@
 // The policies plugin serves the repository's policies/ at /policies/ in `vite` (dev) and copies it
 // into the build, adding policies/manifest.json (the files present), so the page can tell "not
 // shipped" from "broken" without requesting missing files (src/ui/runtime/policyLoader.ts reads it).
-// The PWA plugin writes the service worker (build only) that makes the app work offline.
+// The PWA plugin builds our service worker (src/ui/app/sw.ts, build only) with its precache list.
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
@@ -92,13 +92,17 @@ export function policiesPlugin(policiesDir: string): Plugin {
 }
 
 /**
- * The service worker (`dist/sw.js`, build only; src/ui/app/offline.ts registers it): it precaches both
- * pages, the scripts and styles, onnxruntime's wasm (about 15 MB, hence the size limit) and the
- * policies with their manifest.json, and a new build's worker replaces the old one at once.
+ * The service worker (`dist/sw.js`, build only; src/ui/app/offline.ts registers it) is our own,
+ * src/ui/app/sw.ts, given the precache list (injectManifest): both pages, the scripts and styles,
+ * onnxruntime's wasm (about 15 MB, hence the size limit) and the policies with their manifest.json.
+ * It refuses HTML or a failed response for any other file, and its install fails (the worker in
+ * charge stays) unless every entry is valid; a new build's worker replaces the old one at once.
  */
 function offlinePlugin(): Plugin[] {
   return VitePWA({
-    registerType: 'autoUpdate',
+    strategies: 'injectManifest',
+    srcDir: 'src/ui/app',
+    filename: 'sw.ts',
     // src/ui/app/offline.ts registers it (no inline script: the pages' CSP allows none).
     injectRegister: false,
     devOptions: { enabled: false },
@@ -112,16 +116,11 @@ function offlinePlugin(): Plugin[] {
       theme_color: '#2f7fd1',
       icons: [{ src: 'favicon.svg', sizes: 'any', type: 'image/svg+xml', purpose: 'any' }],
     },
-    workbox: {
+    injectManifest: {
       globPatterns: ['**/*.{html,js,css,svg,wasm,onnx,json}'],
       maximumFileSizeToCacheInBytes: 32 * 1024 * 1024,
-      // Every page takes its settings from the query string (?pattern=531): match the cached page
-      // whatever the query, so embed.html?... gets embed.html, not a fallback page.
-      ignoreURLParametersMatching: [/.*/],
-      navigateFallback: null,
-      skipWaiting: true,
-      clientsClaim: true,
-      cleanupOutdatedCaches: true,
+      // A classic script: registered without `type: 'module'`, as the existing installs have it.
+      rollupFormat: 'iife',
     },
   });
 }
