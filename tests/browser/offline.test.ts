@@ -1,7 +1,8 @@
 // Offline use in Chromium: after one visit the service worker has precached the app, onnxruntime's
-// wasm and the policies; offline, a reload still juggles with the learned policies and the embed
-// page still works; and a new release (a changed build) is picked up on the next visit.
-import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+// wasm and the policies, and offline the app and the embed page still juggle; a new release arrives
+// on the next load; a half-finished deploy (its entry answered by the server's HTML fallback)
+// poisons nothing and the complete one is taken; the label tells a precache that is not whole.
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
@@ -14,10 +15,13 @@ import {
   waitPoliciesSettled,
   type BrowserSession,
 } from './harness';
+import { serveSite } from './siteServer';
 
 let b: BrowserSession;
-/** A copy of dist/ that the last test changes as a new release would. */
+/** A copy of dist/ that the first test serves with vite preview. */
 let site: string;
+/** The other tests' copies of dist/ (each served on its own origin by serveSite). */
+const copies: string[] = [];
 
 beforeAll(async () => {
   site = mkdtempSync(join(tmpdir(), 'cascade-site-'));
@@ -28,6 +32,7 @@ beforeAll(async () => {
 afterAll(async () => {
   await b?.close();
   rmSync(site, { recursive: true, force: true });
+  for (const dir of copies) rmSync(dir, { recursive: true, force: true });
 });
 
 /** Waits until a service worker controls `page` and has said the app works offline. */
@@ -103,48 +108,262 @@ describe('offline', () => {
     await page.close();
   });
 
-  it('a new release is picked up on the next visit', async () => {
+  it('an update arrives on the next load', { timeout: 240_000 }, async () => {
+    const dir = copySite();
+    const srv = await serveSite(dir, { htmlFallback: false });
     const page = await b.context.newPage();
-    await page.goto(`${b.baseUrl}?pattern=3`);
-    await waitOfflineReady(page);
-    // A release: index.html changes, so its precache revision in sw.js changes too (as the build
-    // writes it); nothing else does.
-    const marker = '<meta name="cascade-release" content="test-2" />';
-    const indexPath = join(site, 'index.html');
-    const before = readFileSync(indexPath, 'utf8');
-    writeFileSync(indexPath, before.replace('<head>', `<head>\n    ${marker}`));
-    const swPath = join(site, 'sw.js');
-    const sw = readFileSync(swPath, 'utf8');
-    const entry = /url:"index\.html",revision:"([0-9a-f]+)"/;
-    expect(sw).toMatch(entry);
-    writeFileSync(swPath, sw.replace(entry, 'url:"index.html",revision:"release-2"'));
-    expect(readdirSync(site)).toContain('sw.js');
-    // The next visit finds the new worker, which takes over at once (autoUpdate) and reloads the
-    // page onto the new precache.
-    await page.reload();
-    // The page reloads itself meanwhile: a count that meets a navigation counts as not yet.
-    await expect
-      .poll(
-        () =>
-          page
-            .locator('meta[name="cascade-release"]')
-            .count()
-            .catch(() => -1),
-        {
-          timeout: 60_000,
-          interval: 250,
-        },
-      )
-      .toBe(1);
-    // Offline, the new version is what the cache serves.
-    await b.context.setOffline(true);
     try {
+      await page.goto(`${srv.baseUrl}?pattern=3`);
+      await waitOfflineReady(page);
+      const next = release(dir, 'release-2');
+      writeFileSync(join(dir, next.entry), next.entryBody);
+      // The next load: the page the old worker served finds the new worker, which takes over,
+      // and the page reloads onto it once. Nothing more is needed.
+      const loads = countLoads(page);
       await page.reload();
-      await expect(page.locator('meta[name="cascade-release"]').count()).resolves.toBe(1);
-      await waitFrames(page, 5);
+      await expectRelease(page, 'release-2');
+      expect(loads()).toBeLessThanOrEqual(2);
+      await waitOfflineReady(page);
+      // Offline, the new version is what the cache serves.
+      await b.context.setOffline(true);
+      try {
+        await page.reload();
+        await expect(page.locator('meta[name="cascade-release"]').count()).resolves.toBe(1);
+        await expectLearnedJuggling(page);
+      } finally {
+        await b.context.setOffline(false);
+      }
     } finally {
-      await b.context.setOffline(false);
+      await page.close();
+      await srv.close();
     }
-    await page.close();
   });
+
+  it(
+    'a half-finished deploy caches no HTML for a script; the page recovers when it is complete',
+    { timeout: 300_000 },
+    async () => {
+      const dir = copySite();
+      const srv = await serveSite(dir, { htmlFallback: true });
+      const page = await b.context.newPage();
+      try {
+        await page.goto(`${srv.baseUrl}?pattern=3`);
+        await waitOfflineReady(page);
+        // Half a deploy: the new index.html and sw.js are there, their entry script not yet, and
+        // the server answers it with its HTML fallback.
+        const next = release(dir, 'half-2');
+        const fallback = await fetch(srv.baseUrl + next.entry);
+        expect(fallback.status).toBe(200);
+        expect(fallback.headers.get('content-type')).toContain('text/html');
+        for (let load = 0; load < 2; load++) {
+          await page.reload();
+          // The new worker's install fails on the HTML; the old one goes on serving the old build.
+          await page.waitForSelector('#offline-status[data-update="failed"]', {
+            state: 'attached',
+            timeout: 60_000,
+          });
+          await expect(page.locator('meta[name="cascade-release"]').count()).resolves.toBe(0);
+          await expect(page.locator('#offline-status').textContent()).resolves.toBe(
+            'works offline',
+          );
+          await expectLearnedJuggling(page);
+        }
+        expect(await cachedHtmlFor(page, next.entry)).toEqual([]);
+        // The deploy completes: the next load gets the new build, which works offline.
+        writeFileSync(join(dir, next.entry), next.entryBody);
+        await page.reload();
+        await expectRelease(page, 'half-2');
+        await waitOfflineReady(page);
+        await expectLearnedJuggling(page);
+        await b.context.setOffline(true);
+        try {
+          await page.reload();
+          await expect(page.locator('meta[name="cascade-release"]').count()).resolves.toBe(1);
+          await expectLearnedJuggling(page);
+        } finally {
+          await b.context.setOffline(false);
+        }
+      } finally {
+        await page.close();
+        await srv.close();
+      }
+    },
+  );
+
+  it(
+    'a build whose precache lacks the entry script says offline use is not ready',
+    { timeout: 180_000 },
+    async () => {
+      const dir = copySite();
+      const index = readFileSync(join(dir, 'index.html'), 'utf8');
+      const entry = entryOf(index);
+      const swPath = join(dir, 'sw.js');
+      const sw = readFileSync(swPath, 'utf8');
+      const item = `{"revision":null,"url":"${entry}"},`;
+      expect(sw).toContain(item);
+      writeFileSync(swPath, sw.replace(item, ''));
+      const srv = await serveSite(dir, { htmlFallback: false });
+      const page = await b.context.newPage();
+      try {
+        await page.goto(`${srv.baseUrl}?pattern=3`);
+        await page.waitForSelector('#offline-status[data-offline="incomplete"]', {
+          state: 'attached',
+          timeout: 60_000,
+        });
+        await expect(page.locator('#offline-status').textContent()).resolves.toBe(
+          'offline use not ready: 1 file missing',
+        );
+        await expect(page.locator('#offline-status').getAttribute('title')).resolves.toContain(
+          `/${entry}`,
+        );
+        // And it stays so: nothing can fill a gap in the build's own list.
+        await page.reload();
+        await page.waitForSelector('#offline-status[data-offline="incomplete"]', {
+          state: 'attached',
+          timeout: 60_000,
+        });
+        await expectLearnedJuggling(page);
+        await expect(page.locator('#offline-status').textContent()).resolves.toBe(
+          'offline use not ready: 1 file missing',
+        );
+      } finally {
+        await page.close();
+        await srv.close();
+      }
+    },
+  );
+
+  it(
+    'with the caches deleted the label says so, and the worker refills them',
+    { timeout: 240_000 },
+    async () => {
+      const dir = copySite();
+      const srv = await serveSite(dir, { htmlFallback: false });
+      const page = await b.context.newPage();
+      try {
+        await page.goto(`${srv.baseUrl}?pattern=3`);
+        await waitOfflineReady(page);
+        await page.evaluate(async () => {
+          for (const name of await caches.keys()) await caches.delete(name);
+        });
+        await page.addInitScript(recordOfflineLabels);
+        await page.reload();
+        await expectLearnedJuggling(page);
+        // The worker answers what is missing, fetches it and answers again: whole.
+        await waitOfflineReady(page);
+        const labels = await page.evaluate(
+          () => (globalThis as unknown as { offlineLabels: string[] }).offlineLabels,
+        );
+        const notReady = labels.filter((t) =>
+          /^offline use not ready: \d+ files? missing$/.test(t),
+        );
+        expect(notReady.length).toBeGreaterThan(0);
+        expect(Number(/\d+/.exec(notReady[0])![0])).toBeGreaterThan(0);
+        expect(labels.at(-1)).toBe('works offline');
+        await b.context.setOffline(true);
+        try {
+          const response = await page.reload();
+          expect(response?.fromServiceWorker()).toBe(true);
+          await expectLearnedJuggling(page);
+        } finally {
+          await b.context.setOffline(false);
+        }
+      } finally {
+        await page.close();
+        await srv.close();
+      }
+    },
+  );
 });
+
+/** A fresh copy of the build, for a test to change as a deploy would. */
+function copySite(): string {
+  const dir = mkdtempSync(join(tmpdir(), 'cascade-site-'));
+  cpSync(join(ROOT, 'dist'), dir, { recursive: true });
+  copies.push(dir);
+  return dir;
+}
+
+/** The entry script's path (`assets/main-….js`) in an index.html. */
+function entryOf(index: string): string {
+  const m = /src="\.\/(assets\/main-[\w-]+\.js)"/.exec(index);
+  expect(m).not.toBeNull();
+  return m![1];
+}
+
+/**
+ * A new release in `dir`, as a build would write it, except its new entry script: index.html
+ * (with a marker) loads `assets/main-<tag>.js`, and sw.js lists it and index.html's new revision.
+ * Returns the entry's path and content, for the test to write when the deploy completes.
+ */
+function release(dir: string, tag: string): { entry: string; entryBody: string } {
+  const indexPath = join(dir, 'index.html');
+  const index = readFileSync(indexPath, 'utf8');
+  const oldEntry = entryOf(index);
+  const entry = `assets/main-${tag}.js`;
+  const entryBody = readFileSync(join(dir, oldEntry), 'utf8') + `\n// release ${tag}\n`;
+  writeFileSync(
+    indexPath,
+    index
+      .replace(`./${oldEntry}`, `./${entry}`)
+      .replace('<head>', `<head>\n    <meta name="cascade-release" content="${tag}" />`),
+  );
+  const swPath = join(dir, 'sw.js');
+  const sw = readFileSync(swPath, 'utf8');
+  const indexEntry = /\{"revision":"[0-9a-f]+","url":"index\.html"\}/;
+  expect(sw).toMatch(indexEntry);
+  expect(sw).toContain(`"url":"${oldEntry}"`);
+  writeFileSync(
+    swPath,
+    sw
+      .replace(indexEntry, `{"revision":"${tag}","url":"index.html"}`)
+      .replace(`"url":"${oldEntry}"`, `"url":"${entry}"`),
+  );
+  return { entry, entryBody };
+}
+
+/** Waits until `page` shows release `tag` (it may reload itself meanwhile). */
+async function expectRelease(page: Page, tag: string): Promise<void> {
+  await expect
+    .poll(
+      () =>
+        page
+          .locator(`meta[name="cascade-release"][content="${tag}"]`)
+          .count()
+          // A count that meets a navigation counts as not yet.
+          .catch(() => -1),
+      { timeout: 60_000, interval: 250 },
+    )
+    .toBe(1);
+}
+
+/** Counts the page's loads from now on (not its same-document URL changes). */
+function countLoads(page: Page): () => number {
+  let n = 0;
+  page.on('load', () => n++);
+  return () => n;
+}
+
+/** The caches' entries for `path` that hold HTML (none may). */
+async function cachedHtmlFor(page: Page, path: string): Promise<string[]> {
+  return page.evaluate(async (p) => {
+    const bad: string[] = [];
+    const url = new URL(p, location.href).href;
+    for (const name of await caches.keys()) {
+      const hit = await (await caches.open(name)).match(url, { ignoreSearch: true });
+      const type = hit?.headers.get('content-type') ?? '';
+      if (type.includes('text/html')) bad.push(`${name}: ${type}`);
+    }
+    return bad;
+  }, path);
+}
+
+/** An init script: records each text #offline-status shows, in globalThis.offlineLabels. */
+function recordOfflineLabels(): void {
+  const labels: string[] = [];
+  (globalThis as unknown as { offlineLabels: string[] }).offlineLabels = labels;
+  new MutationObserver(() => {
+    const text = document.getElementById('offline-status')?.textContent ?? '';
+    if (text !== '' && text !== labels.at(-1)) labels.push(text);
+  }).observe(document, { subtree: true, childList: true, characterData: true });
+}
