@@ -1,9 +1,11 @@
 // CLI entry point: `npm run -s cli -- <command> ...`. Dispatches to src/cli/commands/<command>.ts.
 // Contract (docs/design.md): --json prints one JSON object per line on stdout and nothing else
-// there; without it the report is on stdout; stderr holds errors and progress; bad arguments exit 2
-// with a usage message; no stack traces for user errors; a closed stdout (`| head`) ends quietly.
+// there, an error object when there is no report; without it the report is on stdout; stderr holds
+// errors and progress; bad arguments exit 2 with a usage message; no stack traces for user errors;
+// a closed stdout (`| head`) ends quietly.
 import { UsageError } from '../args/args';
-import { guardTerminalOutput } from './terminalText';
+import { asksForJson, errorObject } from './errorObject';
+import { guardTerminalOutput, printJsonLine } from './terminalText';
 
 interface CommandModule {
   run(argv: string[]): Promise<number>;
@@ -43,6 +45,9 @@ function usage(): string {
   return `usage: npm run -s cli -- <command> [options]\n\ncommands:\n${lines.join('\n')}\n\nRun a command with --help for its options.`;
 }
 
+/** Whether this run is in --json mode: then every way out prints one JSON object on stdout. */
+const json = asksForJson(process.argv.slice(2));
+
 async function main(argv: string[]): Promise<number> {
   const [name, ...rest] = argv;
   if (!name) {
@@ -53,9 +58,11 @@ async function main(argv: string[]): Promise<number> {
     process.stdout.write(usage() + '\n');
     return 0;
   }
-  const command = COMMANDS[name];
+  const command = Object.hasOwn(COMMANDS, name) ? COMMANDS[name] : undefined;
   if (!command) {
-    process.stderr.write(`cascade: unknown command "${name}"\n\n${usage()}\n`);
+    const message = `unknown command "${name}"`;
+    if (json) printJsonLine(errorObject('usage', message));
+    process.stderr.write(`cascade: ${message}\n\n${usage()}\n`);
     return 2;
   }
   const mod = await command.load();
@@ -63,6 +70,7 @@ async function main(argv: string[]): Promise<number> {
     return await mod.run(rest);
   } catch (err) {
     if (err instanceof UsageError) {
+      if (json) printJsonLine(errorObject('usage', err.message, err.flag));
       process.stderr.write(
         `cascade ${name}: ${err.message}\n${err.usage ? '\n' + err.usage + '\n' : ''}`,
       );
@@ -90,6 +98,7 @@ main(process.argv.slice(2)).then(
   (err: unknown) => {
     // A bug, not a user error: say so briefly; the stack goes to stderr only with CASCADE_DEBUG=1.
     const message = err instanceof Error ? err.message : String(err);
+    if (json) printJsonLine(errorObject('internal', message));
     process.stderr.write(`cascade: internal error: ${message}\n`);
     if (process.env.CASCADE_DEBUG) process.stderr.write(`${(err as Error)?.stack ?? ''}\n`);
     process.exitCode = 3;

@@ -13,11 +13,16 @@ const USAGE = `usage: npm run -s env-server -- --env NAME [--envs N] [--seed S] 
 Hosts N environments speaking the binary protocol of docs/env-server.md on stdin/stdout.
   --env NAME     environment to host (catch, throw, test-reach)
   --envs N       number of environments (default 1, at most 4096)
-  --seed S       base seed; env i is created with seed S + i (default 0)
+  --seed S       base seed, 0 to 2^52; env i is created with seed S + i (default 0)
   --config JSON  env config object passed to every env (default {})
   --no-reference refuse reference-action requests (op 5): a run that learns from the reward alone`;
 
 const MAX_ENVS = 4096;
+/**
+ * The largest base seed: env i gets S + i, which must stay an exact integer (the env's generator
+ * takes it modulo 2^32). Wide, because a trainer reopens its envs at seed + steps so far.
+ */
+const MAX_SEED = 2 ** 52;
 
 /**
  * Splits the byte stream on stdin into frames and answers each in order. Each frame's bytes are
@@ -121,8 +126,8 @@ async function main(argv: string[]): Promise<number> {
       argv,
       {
         env: { type: 'string' },
-        envs: { type: 'number', default: 1 },
-        seed: { type: 'number', default: 0 },
+        envs: { type: 'number', integer: true, min: 1, max: MAX_ENVS, default: 1 },
+        seed: { type: 'number', integer: true, min: 0, max: MAX_SEED, default: 0 },
         config: { type: 'string', default: '{}' },
         workers: {
           type: 'number',
@@ -151,10 +156,7 @@ async function main(argv: string[]): Promise<number> {
   };
   if (typeof flags.env !== 'string') return fail('--env is required');
   const numEnvs = flags.envs as number;
-  if (!Number.isInteger(numEnvs) || numEnvs < 1 || numEnvs > MAX_ENVS)
-    return fail(`--envs must be an integer in 1..${MAX_ENVS}, got ${numEnvs}`);
   const seed = flags.seed as number;
-  if (!Number.isInteger(seed)) return fail(`--seed must be an integer, got ${seed}`);
   let config: Record<string, unknown>;
   try {
     config = JSON.parse(flags.config as string) as Record<string, unknown>;

@@ -15,10 +15,12 @@ describe('bench --policies', () => {
         timeout: 60_000,
       });
       expect(r.status).toBe(1);
-      expect(r.stdout).toBe('');
-      expect(r.stderr.trim()).toBe(
-        `cascade bench: no learned catch policy: ${join(dir, 'catch.onnx')} is missing`,
+      const message = `no learned catch policy: ${join(dir, 'catch.onnx')} is missing`;
+      // --json: the one line on stdout is the error object (docs/design.md, "Command line").
+      expect(r.stdout).toBe(
+        JSON.stringify({ error: { code: 'no-policy', message, flag: null } }) + '\n',
       );
+      expect(r.stderr.trim()).toBe(`cascade bench: ${message}`);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

@@ -54,12 +54,15 @@ describe('cli feasibility', () => {
   }, 60_000);
 
   it.each([
-    [['3', '--max-noise', '50'], /--max-noise must be from 1 to 10, got 50/],
+    [['3', '--max-noise', '50'], /--max-noise must be a number from 1 to 10, got 50/],
     [
       ['3', '--grid-periods', Array(25).fill('0.5').join(',')],
-      /--grid-periods: at most 20 values, got 25/,
+      /--grid-periods takes at most 20 values, got 25/,
     ],
-    [['3', '--grid-dwells', '0.2'], /--grid-dwells must be between 0.3 and 0.9, got 0.2/],
+    [
+      ['3', '--grid-dwells', '0.2'],
+      /--grid-dwells takes comma-separated numbers, each from 0\.3 to 0\.9, .*got 0\.2 in/,
+    ],
   ])(
     'refuses %j with exit 2 and one message',
     (args, message) => {

@@ -207,7 +207,16 @@ describe('env server', () => {
 
   it.each([
     [['--env', 'nope'], /unknown env "nope"/],
-    [['--env', 'test-reach', '--envs', '0'], /--envs must be an integer/],
+    [['--env', 'test-reach', '--envs', '0'], /--envs must be a whole number from 1 to 4096, got 0/],
+    [
+      ['--env', 'test-reach', '--seed', '0x10'],
+      /--seed must be a whole number from 0 to \d+, got "0x10"/,
+    ],
+    [
+      ['--env', 'test-reach', '--seed', '1e30'],
+      /--seed must be a whole number from 0 to \d+, got 1e30/,
+    ],
+    [['--env', 'test-reach', '--envs', '2', '--envs', '3'], /--envs is given twice/],
     [['--env', 'test-reach', '--config', '{x'], /--config is not valid JSON/],
     [[], /--env is required/],
     [['--env', 'test-reach', '--workers', '2'], /unknown option --workers \(removed: .*one thread/],

@@ -40,14 +40,25 @@ describe('cli evaluate', () => {
     writeFileSync(join(dir, 'catch.json'), JSON.stringify(meta));
     const r = cli('evaluate', 'catch', '--episodes', '2', '--policy-dir', dir, '--json');
     expect(r.code).toBe(1);
-    expect(r.stdout).toBe('');
+    // --json: the one line on stdout is the error object; the message is on stderr too.
+    expect(JSON.parse(r.stdout)).toEqual({
+      error: {
+        code: 'policy-refused',
+        message: expect.stringMatching(/trained on env spec 0{64}, this build runs [0-9a-f]{64}/),
+        flag: null,
+      },
+    });
+    expect(r.stdout.trim().split('\n')).toHaveLength(1);
     expect(r.stderr).toMatch(/trained on env spec 0{64}, this build runs [0-9a-f]{64}/);
   });
 
   it.each([
     [['evaluate'], /which policy\? give catch or throw/],
     [['evaluate', 'juggle'], /expected one of catch, throw; got "juggle"/],
-    [['evaluate', 'catch', '--episodes', '0'], /--episodes must be a positive integer/],
+    [
+      ['evaluate', 'catch', '--episodes', '0'],
+      /--episodes must be a whole number from 1 to 100000, got 0/,
+    ],
   ])('rejects %j with exit 2', (args, message) => {
     const r = cli(...args);
     expect(r.code).toBe(2);
@@ -71,5 +82,11 @@ describe('cli evaluate', () => {
     const r = cli('evaluate', 'throw', '--policy-dir', dir);
     expect(r.code).toBe(1);
     expect(r.stderr).toMatch(/throw\.onnx not found/);
+    expect(r.stdout).toBe('');
+    const json = cli('evaluate', 'throw', '--policy-dir', dir, '--json');
+    expect(json.code).toBe(1);
+    expect(JSON.parse(json.stdout)).toMatchObject({
+      error: { code: 'no-policy', message: expect.stringMatching(/throw\.onnx not found/) },
+    });
   });
 });

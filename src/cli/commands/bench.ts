@@ -8,6 +8,8 @@ import { readCpuTimes, stealPercent } from '../cpuSteal';
 import { measureThreadWakeMicros } from '../wakeLatency';
 import { loadReferencePolicies, type PolicyPair } from '../../control/policyLoader';
 import { loadPolicyFolder } from '../policyFolder';
+import { CONTROLLERS } from '../controllerArgs';
+import { reportFailure } from '../errorObject';
 
 const USAGE = `usage: npm run -s cli -- bench [--json] [--quick] [--controller learned|reference] [--policies DIR]
 
@@ -145,7 +147,7 @@ export async function run(argv: string[]): Promise<number> {
     {
       json: { type: 'boolean', default: false },
       quick: { type: 'boolean', default: false },
-      controller: { type: 'string' },
+      controller: { type: 'string', choices: CONTROLLERS },
       policies: { type: 'string' },
       help: { type: 'boolean', default: false },
     },
@@ -172,7 +174,7 @@ export async function run(argv: string[]): Promise<number> {
     controller = 'reference';
   }
   if (!loaded.ok) {
-    process.stderr.write(`cascade bench: ${loaded.message}\n`);
+    reportFailure('bench', Boolean(flags.json), 'no-policy', loaded.message);
     return 1;
   }
   const threadWakeMicros = await measureThreadWakeMicros(quick ? 50 : 200);

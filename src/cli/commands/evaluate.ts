@@ -11,20 +11,28 @@ import { createReferencePolicies } from '../../control/reference';
 import type { Policy } from '../../control/policy';
 import { parseArgs, UsageError } from '../../args/args';
 import { printJsonLine } from '../terminalText';
+import { CONTROLLER_FLAG, type ControllerName } from '../controllerArgs';
+import { reportFailure } from '../errorObject';
 
 const USAGE = `usage: npm run -s cli -- evaluate catch|throw [--episodes N] [--seed S] [--json] [--write]
 
 Runs policies/<task>.onnx (onnxruntime-web) on N fresh episodes of the env's task distribution.
   --controller C    learned (default: the ONNX policy) or reference (the scripted baseline)
-  --episodes N      episodes (default 500)
-  --seed S          seed of the episodes (default 7919; training uses seeds 0-99, so these are fresh)
+  --episodes N      episodes (default 500, at most 100000)
+  --seed S          seed of the episodes, 0 to 4294967295 (default 7919; training uses seeds
+                    0-99, so these are fresh)
   --policy-dir DIR  where <task>.onnx and <task>.json are (default policies)
-  --batch B         envs run side by side, one policy query per step for all (default 50)
+  --batch B         envs run side by side, one policy query per step for all (default 50, at
+                    most 1000)
   --json            one JSON object on stdout
   --write           store the result as "evaluation" in <policy-dir>/<task>.json`;
 
 /** Episodes are reset with seed S·EPISODE_SEED_STRIDE + i, far from the training seeds. */
 const EPISODE_SEED_STRIDE = 100_003;
+/** The most episodes one evaluation runs (the default 500 take seconds; this many, minutes). */
+const MAX_EPISODES = 100_000;
+/** The most envs side by side. */
+const MAX_BATCH = 1000;
 /** Upper bound on steps of one episode (catch: 150; throw: time left / 10 ms ≤ 60). */
 const MAX_EPISODE_STEPS = 1000;
 
@@ -139,13 +147,13 @@ export async function run(argv: string[]): Promise<number> {
   const { flags, positional } = parseArgs(
     argv,
     {
-      episodes: { type: 'number', default: 500 },
-      seed: { type: 'number', default: 7919 },
+      episodes: { type: 'number', integer: true, min: 1, max: MAX_EPISODES, default: 500 },
+      seed: { type: 'number', integer: true, min: 0, max: 0xffffffff, default: 7919 },
       'policy-dir': { type: 'string', default: 'policies' },
-      batch: { type: 'number', default: 50 },
+      batch: { type: 'number', integer: true, min: 1, max: MAX_BATCH, default: 50 },
       json: { type: 'boolean' },
       write: { type: 'boolean' },
-      controller: { type: 'string', default: 'learned' },
+      controller: CONTROLLER_FLAG,
       help: { type: 'boolean' },
     },
     USAGE,
@@ -165,18 +173,11 @@ export async function run(argv: string[]): Promise<number> {
   const episodes = flags.episodes as number;
   const seed = flags.seed as number;
   const batch = flags.batch as number;
-  if (!Number.isInteger(episodes) || episodes < 1)
-    throw new UsageError(`--episodes must be a positive integer, got ${episodes}`, USAGE);
-  if (!Number.isInteger(seed) || seed < 0)
-    throw new UsageError(`--seed must be a non-negative integer, got ${seed}`, USAGE);
-  if (!Number.isInteger(batch) || batch < 1)
-    throw new UsageError(`--batch must be a positive integer, got ${batch}`, USAGE);
-
-  const controller = flags.controller;
-  if (controller !== 'learned' && controller !== 'reference')
-    throw new UsageError(`--controller must be learned or reference, got "${controller}"`, USAGE);
+  const controller = flags.controller as ControllerName;
+  const json = Boolean(flags.json);
   if (controller === 'reference') {
-    if (flags.write) throw new UsageError('--write stores learned-policy results only', USAGE);
+    if (flags.write)
+      throw new UsageError('--write stores learned-policy results only', USAGE, '--write');
     const reference = createReferencePolicies()[task];
     const outcomes = await runEpisodes(task, reference, episodes, seed, batch);
     const result = {
@@ -195,8 +196,11 @@ export async function run(argv: string[]): Promise<number> {
   const metaPath = join(dir, `${task}.json`);
   for (const p of [modelPath, metaPath])
     if (!existsSync(p)) {
-      process.stderr.write(
-        `cascade evaluate: ${p} not found (train and export it: docs/training.md)\n`,
+      reportFailure(
+        'evaluate',
+        json,
+        'no-policy',
+        `${p} not found (train and export it: docs/training.md)`,
       );
       return 1;
     }
@@ -205,8 +209,11 @@ export async function run(argv: string[]): Promise<number> {
     try {
       return readFileSync(path);
     } catch (err) {
-      process.stderr.write(
-        `cascade evaluate: ${path} cannot be read (${(err as Error).message})\n`,
+      reportFailure(
+        'evaluate',
+        json,
+        'unreadable',
+        `${path} cannot be read (${(err as Error).message})`,
       );
       return null;
     }
@@ -220,8 +227,11 @@ export async function run(argv: string[]): Promise<number> {
   try {
     metadata = JSON.parse(metaText) as Record<string, unknown>;
   } catch (err) {
-    process.stderr.write(
-      `cascade evaluate: ${metaPath} is not valid JSON: ${(err as Error).message}\n`,
+    reportFailure(
+      'evaluate',
+      json,
+      'policy-refused',
+      `${metaPath} is not valid JSON: ${(err as Error).message}`,
     );
     return 1;
   }
@@ -236,7 +246,12 @@ export async function run(argv: string[]): Promise<number> {
     });
   } catch (err) {
     if (err instanceof PolicyLoadError) {
-      process.stderr.write(`cascade evaluate: ${modelPath} could not be used: ${err.message}\n`);
+      reportFailure(
+        'evaluate',
+        json,
+        'policy-refused',
+        `${modelPath} could not be used: ${err.message}`,
+      );
       return 1;
     }
     throw err;

@@ -6,7 +6,7 @@
 import { parseArgs, UsageError } from '../../args/args';
 import { printJsonLine } from '../terminalText';
 import { renderIssues, parseSiteswap } from '../../siteswap/index';
-import { checkSessionOptions } from '../../control/index';
+import { checkSessionOptions, MAX_NOISE_SCALE } from '../../control/index';
 import {
   checkFeasibilitySettings,
   defaultFeasibilitySettings,
@@ -17,8 +17,13 @@ import {
   type FeasibilitySettings,
 } from '../../control/feasibilityReport';
 import { MAX_GRID_SIDE, type TempoCellStatus } from '../../control/tempoMap';
-import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';
-import { parseGridList } from './tempoGrid';
+import {
+  CONTROLLER_FLAG,
+  controllerPolicies,
+  optionProblemAsFlags,
+  SESSION_FLAGS,
+  type ControllerName,
+} from '../controllerArgs';
 
 const D = defaultFeasibilitySettings();
 
@@ -47,31 +52,16 @@ Exit status: 0 a report, 1 invalid / not possible in this body / no policy, 2 ba
 
 function settingsFrom(flags: Record<string, unknown>): FeasibilitySettings {
   const s = defaultFeasibilitySettings();
-  const seeds = Number(flags.seeds);
-  if (!(Number.isInteger(seeds) && seeds >= 1 && seeds <= 32))
-    throw new UsageError(`--seeds must be a whole number from 1 to 32, got ${seeds}`, USAGE);
-  s.margin.seeds = Array.from({ length: seeds }, (_, i) => i + 1);
+  s.margin.seeds = Array.from({ length: Number(flags.seeds) }, (_, i) => i + 1);
   s.margin.sustainS = Number(flags.seconds);
   s.margin.bisectSteps = Number(flags.steps);
-  const maxNoise = Number(flags['max-noise']);
-  if (!(maxNoise >= s.margin.startScale && maxNoise <= 10))
-    throw new UsageError(`--max-noise must be from 1 to 10, got ${maxNoise}`, USAGE);
-  s.margin.maxScale = maxNoise;
-  for (const name of ['grid-periods', 'grid-dwells'] as const) {
-    const xs = parseGridList(String(flags[name]));
-    if (!xs)
-      throw new UsageError(
-        `--${name} takes comma-separated numbers, e.g. 0.3,0.5,0.8; got "${String(flags[name])}"`,
-        USAGE,
-      );
-    if (xs.length > MAX_GRID_SIDE)
-      throw new UsageError(`--${name}: at most ${MAX_GRID_SIDE} values, got ${xs.length}`, USAGE);
-    if (name === 'grid-periods') s.tempo.periods = xs;
-    else s.tempo.dwells = xs;
-  }
+  s.margin.maxScale = Number(flags['max-noise']);
+  s.tempo.periods = flags['grid-periods'] as number[];
+  s.tempo.dwells = flags['grid-dwells'] as number[];
   s.tempo.sustainS = Number(flags['cell-seconds']);
   if (flags['no-cell-noise']) s.tempo.humanSeed = null;
   if (flags['no-map']) s.tempo.periods = [];
+  // The parser has checked each flag's range; what is left is how they fit together.
   const bad = checkFeasibilitySettings(s.tempo.periods.length ? s : withMapPlaceholder(s));
   if (bad)
     throw new UsageError(
@@ -163,21 +153,37 @@ export async function run(argv: string[]): Promise<number> {
   const { flags, positional } = parseArgs(
     argv,
     {
-      controller: { type: 'string', default: 'learned' },
+      controller: CONTROLLER_FLAG,
       policies: { type: 'string', default: 'policies' },
-      period: { type: 'number', default: 0.5 },
-      dwell: { type: 'number', default: 0.7 },
-      wind: { type: 'number', default: 0 },
-      seconds: { type: 'number', default: D.margin.sustainS },
-      seeds: { type: 'number', default: D.margin.seeds.length },
-      steps: { type: 'number', default: D.margin.bisectSteps },
-      'max-noise': { type: 'number', default: D.margin.maxScale },
-      'grid-periods': { type: 'string', default: D.tempo.periods.join(',') },
-      'grid-dwells': { type: 'string', default: D.tempo.dwells.join(',') },
-      'cell-seconds': { type: 'number', default: D.tempo.sustainS },
+      ...SESSION_FLAGS,
+      seconds: { type: 'number', min: 0.5, max: 600, unit: 's', default: D.margin.sustainS },
+      seeds: { type: 'number', integer: true, min: 1, max: 32, default: D.margin.seeds.length },
+      steps: { type: 'number', integer: true, min: 0, max: 10, default: D.margin.bisectSteps },
+      'max-noise': {
+        type: 'number',
+        min: D.margin.startScale,
+        max: MAX_NOISE_SCALE,
+        default: D.margin.maxScale,
+      },
+      'grid-periods': {
+        type: 'numbers',
+        min: SESSION_FLAGS.period.min,
+        max: SESSION_FLAGS.period.max,
+        unit: 's',
+        maxCount: MAX_GRID_SIDE,
+        default: D.tempo.periods,
+      },
+      'grid-dwells': {
+        type: 'numbers',
+        min: SESSION_FLAGS.dwell.min,
+        max: SESSION_FLAGS.dwell.max,
+        maxCount: MAX_GRID_SIDE,
+        default: D.tempo.dwells,
+      },
+      'cell-seconds': { type: 'number', min: 0.5, max: 600, unit: 's', default: D.tempo.sustainS },
       'no-cell-noise': { type: 'boolean', default: false },
       'no-map': { type: 'boolean', default: false },
-      bench: { type: 'number' },
+      bench: { type: 'number', integer: true, min: 1, max: 20 },
       json: { type: 'boolean', default: false },
       help: { type: 'boolean', default: false },
     },
@@ -193,7 +199,7 @@ export async function run(argv: string[]): Promise<number> {
       USAGE,
     );
   const pattern = positional[0];
-  const controller = controllerFlag(flags.controller, USAGE);
+  const controller = flags.controller as ControllerName;
   const options = {
     handPeriodS: Number(flags.period),
     dwellRatio: Number(flags.dwell),
@@ -203,8 +209,6 @@ export async function run(argv: string[]): Promise<number> {
   if (badOptions) throw new UsageError(optionProblemAsFlags(badOptions), USAGE);
   const settings = settingsFrom(flags);
   const bench = flags.bench === undefined ? 0 : Number(flags.bench);
-  if (flags.bench !== undefined && !(Number.isInteger(bench) && bench >= 1 && bench <= 20))
-    throw new UsageError(`--bench must be a whole number from 1 to 20, got ${bench}`, USAGE);
   const json = Boolean(flags.json);
 
   const early = preflightFeasibility({ pattern, options, controller }, settings);

@@ -11,35 +11,38 @@ Lists every vanilla async siteswap with B balls, throws up to H, and exactly P t
   --excited              only patterns with no ground-state rotation
   --distinct-rotations   list 441, 414 and 144 separately (each judged as written)
   --include-repeats      keep sequences that repeat a shorter one (33 for period 2)
-  --limit N              stop after N patterns (0: none)
-  --budget-s S           stop searching after S seconds (default 60), saying so on stderr
-  --json                 one JSON object per pattern on stdout
+  --limit N              stop after N patterns (0: none; at most 1000000000)
+  --budget-s S           stop searching after S seconds (default 60, 0.01 to 86400), saying so on
+                         stderr
+  --json                 one JSON object per pattern on stdout; when there is none, one
+                         {"empty": {...}} object saying so (exit 0 either way)
 Limits: B and H in 0..35, P in 1..64.`;
 
 /** Seconds a listing may search before it stops and says so. */
 const DEFAULT_BUDGET_S = 60;
 
-function wholeFlag(value: unknown, name: string, lo: number, hi: number): number {
-  if (value === undefined) throw new UsageError(`--${name} is required`, USAGE);
-  const n = value as number;
-  if (!Number.isInteger(n) || n < lo || n > hi)
-    throw new UsageError(`--${name} needs a whole number in ${lo}..${hi}, got ${n}`, USAGE);
-  return n;
+/** The longest listing --limit asks for. */
+const MAX_LIMIT = 1_000_000_000;
+
+/** A flag without a default that must be given. */
+function required(value: unknown, name: string): number {
+  if (value === undefined) throw new UsageError(`--${name} is required`, USAGE, `--${name}`);
+  return value as number;
 }
 
 export async function run(argv: string[]): Promise<number> {
   const { flags, positional } = parseArgs(
     argv,
     {
-      balls: { type: 'number' },
-      max: { type: 'number' },
-      period: { type: 'number' },
+      balls: { type: 'number', integer: true, min: 0, max: 35 },
+      max: { type: 'number', integer: true, min: 0, max: 35 },
+      period: { type: 'number', integer: true, min: 1, max: 64 },
       ground: { type: 'boolean' },
       excited: { type: 'boolean' },
       'distinct-rotations': { type: 'boolean' },
       'include-repeats': { type: 'boolean' },
-      limit: { type: 'number' },
-      'budget-s': { type: 'number' },
+      limit: { type: 'number', integer: true, min: 0, max: MAX_LIMIT },
+      'budget-s': { type: 'number', min: 0.01, max: 86_400, unit: 's', default: DEFAULT_BUDGET_S },
       json: { type: 'boolean' },
       help: { type: 'boolean' },
     },
@@ -50,17 +53,11 @@ export async function run(argv: string[]): Promise<number> {
     return 0;
   }
   if (positional.length > 0) throw new UsageError(`unexpected argument "${positional[0]}"`, USAGE);
-  const balls = wholeFlag(flags.balls, 'balls', 0, 35);
-  const maxThrow = wholeFlag(flags.max, 'max', 0, 35);
-  const period = wholeFlag(flags.period, 'period', 1, 64);
-  const limit =
-    flags.limit === undefined
-      ? undefined
-      : wholeFlag(flags.limit, 'limit', 0, Number.MAX_SAFE_INTEGER);
-  const budgetS =
-    flags['budget-s'] === undefined ? DEFAULT_BUDGET_S : (flags['budget-s'] as number);
-  if (!(Number.isFinite(budgetS) && budgetS > 0))
-    throw new UsageError(`--budget-s needs a positive number of seconds, got ${budgetS}`, USAGE);
+  const balls = required(flags.balls, 'balls');
+  const maxThrow = required(flags.max, 'max');
+  const period = required(flags.period, 'period');
+  const limit = flags.limit as number | undefined;
+  const budgetS = flags['budget-s'] as number;
   if (flags.ground && flags.excited)
     throw new UsageError('--ground and --excited exclude each other', USAGE);
   const filter = flags.ground ? 'ground' : flags.excited ? 'excited' : 'all';
@@ -96,14 +93,35 @@ export async function run(argv: string[]): Promise<number> {
     },
   );
   if (!process.stdout.writable) return 0;
+  const described = `${filter === 'all' ? '' : filter + ' '}pattern${count === 1 ? '' : 's'} with ${balls} balls, max throw ${maxThrow}, period ${period}`;
+  // Why there is none, when the arguments alone say so.
+  const hint =
+    limit === 0
+      ? '--limit 0 lists none'
+      : balls > maxThrow
+        ? `throws up to ${maxThrow} cannot keep ${balls} balls up, as the throws average the number of balls: raise --max`
+        : null;
+  // --json always prints something: an empty listing is one object that says so.
+  if (count === 0 && flags.json)
+    printJsonLine({
+      empty: {
+        balls,
+        maxThrow,
+        period,
+        filter,
+        stoppedAfterS: stopped === 'time' ? budgetS : null,
+        message:
+          stopped === 'time'
+            ? `no pattern found in ${budgetS} s (${nodes} search nodes); raise --budget-s to search longer`
+            : `no ${described}${hint ? `: ${hint}` : ''}`,
+      },
+    });
   if (stopped === 'time')
     process.stderr.write(
       `stopped after ${budgetS} s (${nodes} search nodes), the listing incomplete: ${count} pattern${count === 1 ? '' : 's'} found so far; raise --budget-s to search longer\n`,
     );
   // The count goes to stderr so that the listing on stdout pipes as it is, one pattern a line.
   else if (!flags.json)
-    process.stderr.write(
-      `${count} ${filter === 'all' ? '' : filter + ' '}pattern${count === 1 ? '' : 's'} with ${balls} balls, max throw ${maxThrow}, period ${period}\n`,
-    );
+    process.stderr.write(`${count} ${described}${count === 0 && hint ? `: ${hint}` : ''}\n`);
   return 0;
 }

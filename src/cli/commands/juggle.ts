@@ -8,8 +8,16 @@ import { parseArgs, UsageError } from '../../args/args';
 import { printJsonLine } from '../terminalText';
 import { generatePatterns, parseSiteswap, renderIssues } from '../../siteswap/index';
 import { checkSessionOptions, noiseWords, USER_DEFAULT_NOISE_SCALE } from '../../control/index';
-import { controllerFlag, controllerPolicies, optionProblemAsFlags } from '../controllerArgs';
-import { parseGridList, runTempoGrid, type CliJuggleRequest } from './tempoGrid';
+import {
+  CONTROLLER_FLAG,
+  controllerPolicies,
+  NOISE_FLAGS,
+  optionProblemAsFlags,
+  SESSION_FLAGS,
+  type ControllerName,
+} from '../controllerArgs';
+import { MAX_GRID_SIDE } from '../../control/tempoMap';
+import { runTempoGrid, type CliJuggleRequest } from './tempoGrid';
 import {
   judgeJuggle,
   lastReason,
@@ -20,6 +28,12 @@ import {
 
 /** The shortest juggle: one control step, s. */
 const MIN_SECONDS = 0.01;
+/** The longest juggle: ten simulated hours, s. */
+const MAX_SECONDS = 36_000;
+/** The sparsest sample of a sweep: every 100000th pattern. */
+const MAX_SWEEP_EVERY = 100_000;
+/** A tempo grid's list of hand periods or dwell ratios. */
+const GRID_LIST = { type: 'numbers', maxCount: MAX_GRID_SIDE } as const;
 
 const USAGE = `usage: npm run -s cli -- juggle PATTERN... [options]
 
@@ -85,23 +99,25 @@ export async function run(argv: string[]): Promise<number> {
   const { flags, positional } = parseArgs(
     argv,
     {
-      seconds: { type: 'number' },
-      each: { type: 'number', default: 10 },
-      wind: { type: 'number', default: 0 },
-      controller: { type: 'string', default: 'learned' },
-      period: { type: 'number', default: 0.5 },
-      dwell: { type: 'number', default: 0.7 },
-      noise: { type: 'number', default: USER_DEFAULT_NOISE_SCALE },
-      seed: { type: 'number', default: 0 },
+      seconds: { type: 'number', min: MIN_SECONDS, max: MAX_SECONDS, unit: 's' },
+      each: { type: 'number', min: MIN_SECONDS, max: MAX_SECONDS, unit: 's', default: 10 },
+      controller: CONTROLLER_FLAG,
+      ...SESSION_FLAGS,
+      ...NOISE_FLAGS,
       policies: { type: 'string', default: 'policies' },
       json: { type: 'boolean', default: false },
       'no-wind-aim': { type: 'boolean', default: false },
-      'sweep-max-throw': { type: 'number' },
-      'sweep-max-period': { type: 'number' },
-      'sweep-every': { type: 'number', default: 1 },
-      'sweep-offset': { type: 'number', default: 0 },
-      'grid-periods': { type: 'string' },
-      'grid-dwells': { type: 'string' },
+      'sweep-max-throw': { type: 'number', integer: true, min: 1, max: 15 },
+      'sweep-max-period': { type: 'number', integer: true, min: 1, max: 6 },
+      'sweep-every': { type: 'number', integer: true, min: 1, max: MAX_SWEEP_EVERY },
+      'sweep-offset': { type: 'number', integer: true, min: 0, max: MAX_SWEEP_EVERY - 1 },
+      'grid-periods': {
+        ...GRID_LIST,
+        min: SESSION_FLAGS.period.min,
+        max: SESSION_FLAGS.period.max,
+        unit: 's',
+      },
+      'grid-dwells': { ...GRID_LIST, min: SESSION_FLAGS.dwell.min, max: SESSION_FLAGS.dwell.max },
       help: { type: 'boolean', default: false },
     },
     USAGE,
@@ -111,20 +127,24 @@ export async function run(argv: string[]): Promise<number> {
     return 0;
   }
   const sweep = flags['sweep-max-throw'] !== undefined || flags['sweep-max-period'] !== undefined;
+  for (const name of ['sweep-every', 'sweep-offset'])
+    if (!sweep && flags[name] !== undefined)
+      throw new UsageError(
+        `--${name} samples a sweep: give --sweep-max-throw or --sweep-max-period too`,
+        USAGE,
+        `--${name}`,
+      );
   if (sweep) {
     if (positional.length > 0) throw new UsageError('give patterns or a sweep, not both', USAGE);
     const h = Number(flags['sweep-max-throw'] ?? 9);
     const p = Number(flags['sweep-max-period'] ?? 5);
-    if (!(Number.isInteger(h) && h >= 1 && h <= 15 && Number.isInteger(p) && p >= 1 && p <= 6))
-      throw new UsageError('--sweep-max-throw must be 1-15 and --sweep-max-period 1-6', USAGE);
-    const every = Number(flags['sweep-every']);
-    if (!(Number.isInteger(every) && every >= 1))
-      throw new UsageError('--sweep-every must be a whole number >= 1', USAGE);
-    const offset = Number(flags['sweep-offset']);
-    if (!(Number.isInteger(offset) && offset >= 0 && offset < every))
+    const every = Number(flags['sweep-every'] ?? 1);
+    const offset = Number(flags['sweep-offset'] ?? 0);
+    if (offset >= every)
       throw new UsageError(
-        '--sweep-offset must be a whole number from 0 to --sweep-every - 1',
+        `--sweep-offset must be a whole number from 0 to --sweep-every - 1 (${every - 1}), got ${offset}`,
         USAGE,
+        '--sweep-offset',
       );
     let k = 0;
     for (let balls = 1; balls <= h; balls++)
@@ -134,39 +154,22 @@ export async function run(argv: string[]): Promise<number> {
   }
   if (positional.length === 0) throw new UsageError('give at least one pattern', USAGE);
   const grid = flags['grid-periods'] !== undefined || flags['grid-dwells'] !== undefined;
-  const periods = parseGridList(String(flags['grid-periods'] ?? flags.period));
-  const dwells = parseGridList(String(flags['grid-dwells'] ?? flags.dwell));
-  if (grid && (sweep || !periods || !dwells))
-    throw new UsageError(
-      sweep
-        ? 'give a sweep or a tempo grid, not both'
-        : '--grid-periods and --grid-dwells take comma-separated numbers, e.g. 0.35,0.5,0.8',
-      USAGE,
-    );
-  for (const [handPeriodS, dwellRatio] of grid
-    ? periods!.flatMap((p) => dwells!.map((d) => [p, d]))
-    : []) {
-    const bad = checkSessionOptions({ handPeriodS, dwellRatio, windMps2: 0 });
-    if (bad) throw new UsageError(`tempo grid: ${bad}`, USAGE);
-  }
-  const controller = controllerFlag(flags.controller, USAGE);
+  if (grid && sweep) throw new UsageError('give a sweep or a tempo grid, not both', USAGE);
+  const periods = (flags['grid-periods'] as number[] | undefined) ?? [Number(flags.period)];
+  const dwells = (flags['grid-dwells'] as number[] | undefined) ?? [Number(flags.dwell)];
+  const controller = flags.controller as ControllerName;
   const each = Number(flags.each);
-  // Less than one 10 ms control step would juggle nothing and call it sustained.
-  if (!(each >= MIN_SECONDS))
-    throw new UsageError(
-      `--each must be at least ${MIN_SECONDS} s (one control step), got ${each}`,
-      USAGE,
-    );
   const seconds =
     flags.seconds === undefined
       ? positional.length > 1
         ? each * positional.length
         : 30
       : Number(flags.seconds);
-  if (!(seconds >= MIN_SECONDS) || seconds > 36_000)
+  if (seconds > MAX_SECONDS)
     throw new UsageError(
-      `--seconds must be between ${MIN_SECONDS} (one control step) and 36000, got ${seconds}`,
+      `--each x patterns must be at most ${MAX_SECONDS} s, got ${each} s x ${positional.length}; give --seconds`,
       USAGE,
+      '--each',
     );
   const json = Boolean(flags.json);
 
@@ -212,7 +215,7 @@ export async function run(argv: string[]): Promise<number> {
     nowMs: () => performance.now(),
   };
   if (sweep) return runSweep(positional, seconds, request, json);
-  if (grid) return runTempoGrid(positional, periods!, dwells!, seconds, request, json);
+  if (grid) return runTempoGrid(positional, periods, dwells, seconds, request, json);
   const report = await judgeJuggle({ ...request, patterns: positional, totalS: seconds });
   if (json) printJsonLine(report);
   else process.stdout.write(humanReport(report) + '\n');

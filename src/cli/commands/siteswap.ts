@@ -13,9 +13,12 @@ const USAGE = `usage: npm run -s cli -- siteswap [--json] [--max-length N] PATTE
 
 Checks each siteswap and prints balls, period, kind, state and ground/excited.
   --json           one JSON object per pattern on stdout, nothing else there
-  --max-length N   longest pattern accepted, characters (default 1000)
+  --max-length N   longest pattern accepted, characters (default 1000, at most 1000000)
 Quote patterns with brackets or * for the shell: '(4,2x)*' '24[54]'.
 Exit status: 0 all valid, 1 some invalid, 2 bad arguments.`;
+
+/** The longest pattern --max-length may allow, characters. */
+const MAX_LENGTH_CAP = 1_000_000;
 
 export interface SiteswapJson {
   input: string;
@@ -60,7 +63,11 @@ export function describeJson(input: string, r: ReturnType<typeof parseSiteswap>)
 export async function run(argv: string[]): Promise<number> {
   const { flags, positional } = parseArgs(
     argv,
-    { json: { type: 'boolean' }, 'max-length': { type: 'number' }, help: { type: 'boolean' } },
+    {
+      json: { type: 'boolean' },
+      'max-length': { type: 'number', integer: true, min: 1, max: MAX_LENGTH_CAP },
+      help: { type: 'boolean' },
+    },
     USAGE,
   );
   if (flags.help) {
@@ -68,8 +75,6 @@ export async function run(argv: string[]): Promise<number> {
     return 0;
   }
   const maxLength = flags['max-length'] as number | undefined;
-  if (maxLength !== undefined && (!Number.isInteger(maxLength) || maxLength < 1))
-    throw new UsageError(`--max-length needs a whole number >= 1, got ${maxLength}`, USAGE);
   if (positional.length === 0) throw new UsageError('give at least one PATTERN', USAGE);
 
   let allValid = true;

@@ -2,7 +2,7 @@
 // the committed file is current (exit 1 with what differs when it is stale). A path that cannot be
 // read or written is one line with the OS's reason, exit 1.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { parseArgs } from '../../args/args';
+import { parseArgs, UsageError } from '../../args/args';
 import { printJsonLine } from '../terminalText';
 import { currentEnvSpec, envSpecText } from '../../env/spec';
 
@@ -25,10 +25,8 @@ export async function run(argv: string[]): Promise<number> {
     process.stdout.write(USAGE + '\n');
     return 0;
   }
-  if (positional.length > 0) {
-    process.stderr.write(`cascade spec: unexpected argument "${positional[0]}"\n\n${USAGE}\n`);
-    return 2;
-  }
+  if (positional.length > 0)
+    throw new UsageError(`unexpected argument ${JSON.stringify(positional[0])}`, USAGE);
   const path = String(flags.out);
   const spec = currentEnvSpec();
   const text = envSpecText(spec);

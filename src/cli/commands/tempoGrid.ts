@@ -3,6 +3,7 @@
 // (every throw's release speed within BODY_REACH_MPS) were sustained. The tempo coverage check of
 // the learned policies (docs/RESULTS.md, "Tempo coverage"); like every juggle it has the human
 // execution noise unless given --noise 0, which measures the policies alone.
+import { parseDecimal } from '../../args/args';
 import { printJsonLine } from '../terminalText';
 import { parseSiteswap } from '../../siteswap/index';
 import { BODY_REACH_MPS } from '../../control/director/targets';
@@ -36,10 +37,13 @@ export interface GridCell {
   reason: string;
 }
 
-/** Parses "0.35,0.45" into numbers; null when any entry is not a number. */
+/**
+ * Parses "0.35,0.45" into numbers; null when any entry is not a decimal number. (The commands'
+ * own lists are read by the argument parser, type 'numbers', which also checks their ranges.)
+ */
 export function parseGridList(text: string): number[] | null {
-  const xs = text.split(',').map((s) => Number(s.trim()));
-  return xs.length > 0 && xs.every((x) => Number.isFinite(x)) ? xs : null;
+  const xs = text.split(',').map((s) => parseDecimal(s.trim()));
+  return xs.every((x) => x !== null) ? xs : null;
 }
 
 export async function runTempoGrid(

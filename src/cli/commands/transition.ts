@@ -10,7 +10,7 @@ Prints the fewest throws that take pattern FROM into pattern TO (async, sync or 
 multiplex). In the text, +v is a newly added ball thrown v, - a ball caught and put away; a
 synchronous pair is (left,right), with ! when the next beat is not empty. With sync patterns the
 hands matter, so each beat is listed with what each hand does.
-  --max-throw H   highest throw allowed in the transition (default: from the patterns)
+  --max-throw H   highest throw allowed in the transition, 1 to 35 (default: from the patterns)
   --odd-start     the transition starts on an odd beat (left hand on async beats); not from mixed
   --json          one JSON object on stdout
 Exit status: 0 found, 1 invalid pattern or no transition, 2 bad arguments.`;
@@ -20,7 +20,7 @@ export async function run(argv: string[]): Promise<number> {
     argv,
     {
       json: { type: 'boolean' },
-      'max-throw': { type: 'number' },
+      'max-throw': { type: 'number', integer: true, min: 1, max: 35 },
       'odd-start': { type: 'boolean' },
       help: { type: 'boolean' },
     },
@@ -36,8 +36,6 @@ export async function run(argv: string[]): Promise<number> {
       USAGE,
     );
   const maxThrow = flags['max-throw'] as number | undefined;
-  if (maxThrow !== undefined && (!Number.isInteger(maxThrow) || maxThrow < 1 || maxThrow > 35))
-    throw new UsageError(`--max-throw needs a whole number in 1..35, got ${maxThrow}`, USAGE);
   const [fromText, toText] = positional;
   const from = parseSiteswap(fromText);
   const to = parseSiteswap(toText);
