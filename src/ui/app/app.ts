@@ -13,6 +13,7 @@ import { byId, showNotice } from '../widgets/dom';
 import { ExportPanel } from '../export/exportPanel';
 import { DifficultyPanel } from '../feasibility/difficultyPanel';
 import { FeasibilityPanel } from '../feasibility/feasibilityPanel';
+import { explainingIssues } from '../runtime/issueFocus';
 import { parsePattern, sessionOptionsOf } from '../runtime/jugglerFactory';
 import { JugglerRunner, type RunnerFrame } from '../runtime/jugglerRunner';
 import { loadWithProgress, showControllerBadge } from './learnedPolicies';
@@ -55,6 +56,7 @@ export class CascadeApp {
         if (pattern) this.juggler.switchTo(pattern);
       },
       restart: () => this.juggler.restart(),
+      restartField: () => this.juggler.restart(this.validate() ?? undefined),
       changeBalls: (kind) => this.changeBalls(kind),
       setWind: (v) => this.juggler.session?.setWind(v),
       settingsChanged: () => updateLinks(this.settings),
@@ -130,7 +132,7 @@ export class CascadeApp {
   /** Validates the field's text and shows its issues; the parsed pattern when valid. */
   private validate(): Pattern | null {
     const result = parsePattern(this.field.value);
-    this.field.show(result.ok ? [] : result.issues);
+    this.field.show(result.ok ? [] : explainingIssues(result.issues));
     return result.ok ? result.value : null;
   }
 

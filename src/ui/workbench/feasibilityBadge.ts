@@ -6,6 +6,7 @@ import { BODY_REACH_MPS, speedChecks } from '../../control/verdictRun';
 import type { SessionOptions } from '../../control/session';
 import { defaultJugglerDef } from '../../sim';
 import { parseSiteswap } from '../../siteswap';
+import { explainingIssues } from '../runtime/issueFocus';
 
 export interface Badge {
   kind: 'reach' | 'beyond' | 'unsupported' | 'invalid';
@@ -19,7 +20,8 @@ const DEF = defaultJugglerDef();
 
 export function feasibilityBadge(text: string, options: SessionOptions): Badge {
   const r = parseSiteswap(text);
-  if (!r.ok) return { kind: 'invalid', label: 'invalid', detail: r.issues[0].message };
+  if (!r.ok)
+    return { kind: 'invalid', label: 'invalid', detail: explainingIssues(r.issues)[0].message };
   const why = unsupportedReason(r.value);
   if (why) return { kind: 'unsupported', label: 'not juggled here', detail: why };
   let checks: ReturnType<typeof speedChecks>;

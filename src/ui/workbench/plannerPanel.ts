@@ -4,6 +4,7 @@
 import { findTransition } from '../../siteswap';
 import type { Pattern } from '../../siteswap/types';
 import { byId, svgById } from '../widgets/dom';
+import { explainingIssues } from '../runtime/issueFocus';
 import { parsePattern } from '../runtime/jugglerFactory';
 import { LadderDiagram } from '../widgets/ladderDiagram';
 import { transitionLadder } from './transitionLadder';
@@ -62,7 +63,7 @@ export class PlannerPanel {
     }
     const to = parsePattern(text);
     if (!to.ok) {
-      this.show(`“${text}” is not valid notation: ${to.issues[0].message}.`, '—');
+      this.show(`“${text}” is not valid notation: ${explainingIssues(to.issues)[0].message}.`, '—');
       this.drawLadder(null);
       return;
     }
