@@ -12,6 +12,7 @@ import {
   unsupportedReason,
   type Controller,
 } from '../ui/runtime/jugglerFactory';
+import { explainingIssues } from '../ui/runtime/issueFocus';
 import { JugglerRunner, type RunnerFrame } from '../ui/runtime/jugglerRunner';
 import { defaultFeasibilitySettings } from '../control/feasibilityReport';
 import { startFeasibility, type FeasibilityRun } from '../ui/runtime/feasibilityPool';
@@ -19,6 +20,7 @@ import { loadLearnedController } from '../ui/runtime/policyLoader';
 import { DEFAULT_SETTINGS, type AppSettings } from '../ui/runtime/urlState';
 import type { SceneView } from '../view/sceneView';
 import { takeOverRoles } from './elementState';
+import { pageMarginQueue } from './marginQueue';
 
 export interface MiniJugglerHooks {
   /** A sentence for the user (bad pattern, policies unavailable, a stopped simulation). */
@@ -103,7 +105,7 @@ export class MiniJuggler {
   private choosePattern(): Pattern | null {
     let parsed = parsePattern(this.settings.pattern);
     if (!parsed.ok) {
-      const first = parsed.issues[0];
+      const first = explainingIssues(parsed.issues)[0];
       this.hooks.notice(
         `“${this.settings.pattern}” is not valid siteswap${first ? `: ${first.message}` : ''}; showing ${DEFAULT_SETTINGS.pattern} instead.`,
       );
@@ -161,22 +163,26 @@ export class MiniJuggler {
     }
   }
 
-  /** The margin alone (no tempo map), in one worker, with the controller asked for. */
+  /**
+   * The margin alone (no tempo map), in one worker, with the controller asked for; the page's
+   * elements take turns (marginQueue.ts).
+   */
   private assessMargin(): void {
     const hook = this.hooks.margin;
     if (!hook || !this.juggled) return;
     hook('…', 'measuring the margin against execution noise…');
     const learned = this.settings.controller === 'learned' && this.policiesBase !== null;
-    const run = startFeasibility({
+    const args = {
       pattern: this.juggled.input,
       options: sessionOptionsOf(this.settings),
-      controller: learned ? 'learned' : 'reference',
+      controller: learned ? ('learned' as const) : ('reference' as const),
       settings: defaultFeasibilitySettings(),
-      jobs: [{ kind: 'margin' }],
+      jobs: [{ kind: 'margin' as const }],
       workers: 1,
       policiesBase: new URL(this.policiesBase ?? './', location.href).href,
       hasManifest: this.hasManifest,
-    });
+    };
+    const run = pageMarginQueue.run(() => startFeasibility(args));
     this.marginRun = run;
     void run.result.then((o) => {
       if (this.marginRun !== run) return;
