@@ -66,10 +66,15 @@ describe('cli juggle', () => {
   it('refuses a juggle shorter than one control step instead of calling it sustained', () => {
     const r = juggle(['531', '--seconds', '1e-300', '--controller', 'reference', '--json']);
     expect(r.code).toBe(2);
-    expect(r.stdout).toBe('');
-    expect(r.stderr).toMatch(
-      /--seconds must be between 0\.01 \(one control step\) and 36000, got 1e-300/,
-    );
+    // --json: one error object on stdout, the message for a person on stderr.
+    expect(JSON.parse(r.stdout.trim())).toEqual({
+      error: {
+        code: 'usage',
+        message: '--seconds must be a number from 0.01 to 36000 s, got 1e-300',
+        flag: '--seconds',
+      },
+    });
+    expect(r.stderr).toMatch(/--seconds must be a number from 0\.01 to 36000 s, got 1e-300/);
   });
 
   it('says clearly when there are no learned policies, exit 1', () => {
