@@ -109,6 +109,18 @@ describe('pattern finder', () => {
     await page.close();
   });
 
+  it('an empty result names the filters that, relaxed alone, would find some', async () => {
+    const page = await open('?pattern=3');
+    await find(page, { Balls: '3', 'Max throw': '5', 'Period (beats)': '3', 'Must contain': '55' });
+    await expect
+      .poll(() => status(page))
+      .toBe(
+        'No pattern matches these filters. Any one of these would find some: Balls 4; Period 4; empty “Must contain” (55).',
+      );
+    expect(await page.locator('#finder-results li').count()).toBe(0);
+    await page.close();
+  });
+
   it('lists progressively while the juggler animates, and Cancel stops the search', async () => {
     const page = await open('?pattern=3');
     await find(page, { Balls: '6', 'Max throw': '14', 'Period (beats)': '12' });

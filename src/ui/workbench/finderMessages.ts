@@ -7,5 +7,11 @@ export type FinderRequest = { type: 'find'; query: FinderQuery; listed: number }
 
 export type FinderReply =
   | { type: 'batch'; patterns: FoundPattern[]; count: number }
-  | { type: 'done'; count: number; stopped: 'limit' | 'nodes' | null }
+  | {
+      type: 'done';
+      count: number;
+      stopped: 'limit' | 'nodes' | null;
+      /** With no result: the sentence naming the filters that, relaxed alone, would find some. */
+      empty?: string;
+    }
   | { type: 'problem'; message: string };

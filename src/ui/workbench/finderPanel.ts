@@ -106,7 +106,7 @@ export class FinderPanel {
     this.stop(null);
     this.status.textContent =
       r.count === 0
-        ? 'No pattern matches these filters.'
+        ? (r.empty ?? 'No pattern matches these filters.')
         : `${this.countText()} found${r.stopped === 'limit' ? ` (the search stops at ${FINDER_LIMIT})` : ''}${this.listedText()}.`;
   }
 

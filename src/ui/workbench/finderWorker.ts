@@ -1,7 +1,9 @@
 // The pattern finder's worker: runs the notation library's findPatterns off the page's thread and
-// sends what it finds in batches, so the animation never waits on a search. Protocol:
+// sends what it finds in batches, so the animation never waits on a search; an empty result comes
+// with the filters that, relaxed alone, would find some (finderHint.ts). Protocol:
 // finderMessages.ts. The page ends a search by terminating the worker.
 import { findPatterns } from '../../siteswap/finder';
+import { emptyFinderSentence, finderRelaxations } from '../../siteswap/finderHint';
 import type { FoundPattern } from '../../siteswap/finder';
 import type { FinderReply, FinderRequest } from './finderMessages';
 
@@ -36,5 +38,8 @@ scope.onmessage = (event) => {
     return;
   }
   flush();
-  scope.postMessage({ type: 'done', count: r.count, stopped: r.stopped });
+  // Nothing found: which filter to relax (searched here, off the page's thread).
+  const empty =
+    r.count === 0 && r.stopped === null ? emptyFinderSentence(finderRelaxations(query)) : undefined;
+  scope.postMessage({ type: 'done', count: r.count, stopped: r.stopped, empty });
 };
