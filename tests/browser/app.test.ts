@@ -167,6 +167,18 @@ describe('the app', () => {
     await page.close();
   });
 
+  it('keeps every notice: eight bad parameters give eight, none pushed out', async () => {
+    const page = await open('?period=a&dwell=b&wind=c&noise=d&seed=e&speed=f&view=g&trails=h');
+    const notices = await page.locator('#notices .notice').allTextContents();
+    expect(notices).toHaveLength(8);
+    for (const name of ['period', 'dwell', 'wind', 'noise', 'seed', 'speed', 'view', 'trails'])
+      expect(notices.filter((n) => n.startsWith(`${name}=`))).toHaveLength(1);
+    // The box scrolls rather than growing without end; each notice can still be dismissed.
+    await page.locator('#notices .notice button').first().click();
+    await expect(page.locator('#notices .notice').count()).resolves.toBe(7);
+    await page.close();
+  });
+
   it('shows bad parameters as messages and never as markup', async () => {
     const hostile = '<img src=x onerror="window.__pwned=1">';
     const page = await open(`?pattern=${encodeURIComponent(hostile)}&period=abc&colour=red`);

@@ -13,15 +13,31 @@ export function svgById(id: string): SVGSVGElement {
   return node;
 }
 
-/** Notices kept on the page; older ones go. */
-const MAX_NOTICES = 5;
-
-/** A sentence for the user in #notices, with a button to dismiss it. */
+/**
+ * A sentence for the user in #notices, with a button to dismiss it. Every notice stays until
+ * dismissed (none is pushed out by later ones); the same sentence again is not repeated but
+ * moved to the end with its count ("×3"). The box scrolls when it holds many (app.css).
+ */
 export function showNotice(message: string): void {
   const box = byId('notices');
+  for (const old of box.querySelectorAll<HTMLElement>('.notice'))
+    if (old.dataset.message === message) {
+      const count = Number(old.dataset.count ?? '1') + 1;
+      old.dataset.count = String(count);
+      const times = old.querySelector('.notice-count');
+      if (times) times.textContent = ` (×${count})`;
+      box.appendChild(old);
+      return;
+    }
   const item = document.createElement('p');
   item.className = 'notice';
-  item.textContent = message;
+  item.dataset.message = message;
+  const text = document.createElement('span');
+  text.textContent = message;
+  const times = document.createElement('span');
+  times.className = 'notice-count';
+  text.appendChild(times);
+  item.appendChild(text);
   const close = document.createElement('button');
   close.type = 'button';
   close.textContent = 'Dismiss';
@@ -29,7 +45,6 @@ export function showNotice(message: string): void {
   close.addEventListener('click', () => item.remove());
   item.appendChild(close);
   box.appendChild(item);
-  while (box.childElementCount > MAX_NOTICES) box.firstElementChild?.remove();
 }
 
 /** Copies `text` to the clipboard and says in #`statusId` whether that worked. */
