@@ -72,6 +72,23 @@ describe('the session as a model, releases late and early by the timing noise', 
   });
 });
 
+describe('the session as a model, with balls that fall (full release noise)', () => {
+  // The release's speed and direction off too, twice the human noise: long throws miss the hand.
+  // After a drop every switch and ball change is still taken, and the run ends in a cascade.
+  it('goes on after drops: switches taken, 3 settles with 3 balls (40; MODEL_RUNS)', async () => {
+    const { dropped } = await checkSessionModel(
+      (p, v) => kinematicStage(p, v, undefined, new ExecutionNoise(2, 11 + v)),
+      {
+        runs: Number(process.env.MODEL_RUNS ?? 40),
+        seed: Number(process.env.MODEL_SEED ?? 152027),
+        settleSteps: 1200,
+        perfectHands: false,
+      },
+    );
+    expect(dropped).toBeGreaterThan(0);
+  });
+});
+
 describe('quick changes (issue 15 reproducers)', () => {
   it('100 switches 3 steps apart end in the last pattern with its balls on stage', async () => {
     const { session: d, onStage } = kinematicStage('3');

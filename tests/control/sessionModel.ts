@@ -1,9 +1,12 @@
 // Model-based testing of the juggler session (fast-check commands): random sequences of pattern
 // switches (valid, invalid, unsupported), balls added and removed, wind, restarts with other
-// policies and steps, checked against a model of what must hold once the director settles.
+// policies and steps, checked against a model of what must hold once the director settles. Runs
+// whose balls fall (noise, real hands) check that the juggle goes on: every supported switch and
+// ball change is still taken, and at the end a switch to 3 settles with 3 balls on stage.
 import fc from 'fast-check';
 import { expect } from 'vitest';
 import type { Director } from '../../src/control/director/director';
+import { BALL_AIRBORNE, BALL_HELD_LEFT, BALL_HELD_RIGHT } from '../../src/sim/snapshot';
 import { parseSiteswap } from '../../src/siteswap';
 
 /** A session under test and how many balls its world has on stage (held or in the air). */
@@ -18,6 +21,22 @@ export interface Real {
   make(pattern: string, policyVariant: number): Stage;
   /** The kinematic world: hands that never miss, so any drop is the director's fault. */
   perfectHands: boolean;
+  /** Whether a ball fell in any stage of the run (a restart starts a stage with clean books). */
+  sawDrop: boolean;
+}
+
+/** A planck session's stage: the balls its snapshot has held or in the air. */
+export function snapshotStage(session: Director): Stage {
+  const onStage = () => {
+    const s = session.snapshot();
+    let n = 0;
+    for (let i = 0; i < s.ballCount; i++) {
+      const st = s.ballState[i];
+      if (st === BALL_AIRBORNE || st === BALL_HELD_RIGHT || st === BALL_HELD_LEFT) n++;
+    }
+    return n;
+  };
+  return { session, onStage };
 }
 
 /** What the session must agree with. */
@@ -89,9 +108,9 @@ class SetPattern implements fc.AsyncCommand<Model, Real> {
       expect(s.currentPattern().normalized).toBe(before);
       return;
     }
-    // With every ball where the plan has it, a switch between supported patterns fits.
-    if (!spoiled(s) && !MAY_REFUSE.has(this.text) && !MAY_REFUSE.has(m.pattern))
-      expect(res).toEqual({ ok: true });
+    // With every ball where the plan has it, a switch between supported patterns fits; after a
+    // drop the juggler picks the fallen balls up and starts afresh: taken all the same.
+    if (!MAY_REFUSE.has(this.text) && !MAY_REFUSE.has(m.pattern)) expect(res).toEqual({ ok: true });
     if (!res.ok) expect(res.message).toMatch(/^the transition from /);
     if (res.ok) {
       m.pattern = this.text;
@@ -112,7 +131,8 @@ class ChangeBalls implements fc.AsyncCommand<Model, Real> {
       checkRefusal(res);
       return;
     }
-    if (!spoiled(s)) expect(res).toEqual({ ok: true });
+    // Taken, dropped balls or not (after a drop: a fresh start with one ball more or fewer).
+    expect(res).toEqual({ ok: true });
     if (res.ok) {
       m.balls = to;
       m.pattern = s.currentPattern().normalized;
@@ -138,6 +158,7 @@ class Steps implements fc.AsyncCommand<Model, Real> {
   async run(m: Model, r: Real): Promise<void> {
     const s = r.stage.session;
     for (let i = 0; i < this.n; i++) await s.step();
+    if (s.stats().drops > 0) r.sawDrop = true;
     // Perfect hands in a still air keep every ball up, whatever was asked of them.
     if (!m.windy && r.perfectHands) expect(s.firstDropDiagnosis()?.message ?? null).toBeNull();
   }
@@ -159,7 +180,9 @@ class Restart implements fc.AsyncCommand<Model, Real> {
 /** Winds small enough that a perfect juggler aiming into them keeps every ball. */
 const WINDS = [0, 0.1, -0.1];
 
-export function sessionCommands(): fc.Arbitrary<Iterable<fc.AsyncCommand<Model, Real>>> {
+export function sessionCommands(
+  maxCommands = 60,
+): fc.Arbitrary<Iterable<fc.AsyncCommand<Model, Real>>> {
   return fc.commands(
     [
       fc.constantFrom(...VALID).map((t) => new SetPattern(t)),
@@ -172,43 +195,83 @@ export function sessionCommands(): fc.Arbitrary<Iterable<fc.AsyncCommand<Model, 
       fc.integer({ min: 1, max: 60 }).map((n) => new Steps(n)),
       fc.integer({ min: 60, max: 400 }).map((n) => new Steps(n)),
     ],
-    { maxCommands: 60, size: 'large' },
+    { maxCommands, size: 'large' },
   );
 }
 
 /**
+ * A switch to the cascade is taken and settles with its 3 balls on stage, whatever fell before.
+ * A ball already in the air when it was asked may still fall after it (a noisy throw of the old
+ * pattern): then the next switch to 3, asked once that ball is down, picks it up and settles.
+ */
+export async function cascadeSettles(stage: Stage, settleSteps: number): Promise<void> {
+  const s = stage.session;
+  for (let round = 0; ; round++) {
+    const dropsBefore = s.stats().drops;
+    expect(s.setPattern('3')).toEqual({ ok: true });
+    for (let i = 0; i < settleSteps; i++) await s.step();
+    expect(s.faultMessage()).toBeNull();
+    expect(s.currentPattern().normalized).toBe('3');
+    if (s.stats().drops === dropsBefore) break;
+    expect(round, 'balls still fall after a second switch to 3').toBe(0);
+  }
+  expect(s.liveBalls()).toBe(3);
+  expect(stage.onStage()).toBe(3);
+}
+
+/**
  * After the commands: let the director settle (every transition thrown, every new ball caught),
- * then, unless a ball fell, the stage holds exactly the pattern's balls.
+ * then, unless a ball fell, the stage holds exactly the pattern's balls; and in every run, the
+ * juggle goes on: back to the cascade, with its 3 balls.
  */
 export async function settleAndCheck(m: Model, r: Real, settleSteps: number): Promise<void> {
   const s = r.stage.session;
   for (let i = 0; i < settleSteps; i++) await s.step();
   expect(s.faultMessage()).toBeNull();
   expect(s.liveBalls()).toBe(r.stage.onStage());
-  if (spoiled(s)) return;
-  expect(s.currentPattern().balls).toBe(m.balls);
-  expect(r.stage.onStage()).toBe(m.balls);
-  // ...and the juggle goes on taking switches: back to the cascade.
-  expect(s.setPattern('3')).toEqual({ ok: true });
+  if (!spoiled(s)) {
+    expect(s.currentPattern().balls).toBe(m.balls);
+    expect(r.stage.onStage()).toBe(m.balls);
+  }
+  await cascadeSettles(r.stage, settleSteps);
 }
 
-/** Runs `runs` random command sequences from the cascade. */
+/** Runs `runs` random command sequences (from the cascade by default); how many saw a ball fall. */
 export async function checkSessionModel(
   make: Real['make'],
-  opts: { runs: number; seed: number; settleSteps: number; perfectHands: boolean },
-): Promise<void> {
+  opts: {
+    runs: number;
+    seed: number;
+    settleSteps: number;
+    perfectHands: boolean;
+    /** At most this many commands a run (default 60). */
+    maxCommands?: number;
+    /** The pattern each run starts on and the steps it juggles before the commands (3, 0). */
+    start?: { pattern: string; steps: number };
+  },
+): Promise<{ dropped: number }> {
+  let dropped = 0;
   await fc.assert(
-    fc.asyncProperty(sessionCommands(), async (cmds) => {
-      const real: Real = { stage: make('3', 0), make, perfectHands: opts.perfectHands };
+    fc.asyncProperty(sessionCommands(opts.maxCommands), async (cmds) => {
+      const start = opts.start ?? { pattern: '3', steps: 0 };
+      const real: Real = {
+        stage: make(start.pattern, 0),
+        make,
+        perfectHands: opts.perfectHands,
+        sawDrop: false,
+      };
       const model: Model = {
-        pattern: '3',
-        balls: 3,
+        pattern: start.pattern,
+        balls: ballsOf(start.pattern),
         maxBalls: real.stage.session.ballLimit().balls,
         windy: false,
       };
+      await new Steps(start.steps).run(model, real);
       await fc.asyncModelRun(() => ({ model, real }), cmds);
+      if (real.sawDrop || spoiled(real.stage.session)) dropped++;
       await settleAndCheck(model, real, opts.settleSteps);
     }),
     { numRuns: opts.runs, seed: opts.seed },
   );
+  return { dropped };
 }

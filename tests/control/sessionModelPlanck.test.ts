@@ -1,26 +1,25 @@
-// A sample of the session's model-based test (tests/control/sessionModel.ts) on the planck scene
-// with the reference controller: real hands may drop a ball, after which only the safety checks
-// hold (no exception, no fault, the director's books agree with the balls the world has on stage).
-import { describe, it } from 'vitest';
+// A sample of the session's model-based test (tests/control/sessionModel.ts) on the planck scene:
+// with the reference controller, and with the learned policies under the human noise, whose balls
+// fall: after a drop only the safety checks hold (no exception, no fault, the director's books
+// agree with the balls the world has on stage), and the juggle goes on (switches taken, 3 settles).
+import { existsSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { loadPolicyFolder } from '../../src/cli/policyFolder';
+import type { Policy } from '../../src/control/policy';
 import { createJugglerSession } from '../../src/control/index';
 import { createReferencePolicies } from '../../src/control/reference';
-import { BALL_AIRBORNE, BALL_HELD_LEFT, BALL_HELD_RIGHT } from '../../src/sim/snapshot';
-import { checkSessionModel, type Stage } from './sessionModel';
+import { checkSessionModel, snapshotStage, type Stage } from './sessionModel';
 
-function planckStage(pattern: string): Stage {
-  const r = createJugglerSession({ pattern, policies: createReferencePolicies() });
+const HAVE_POLICIES = existsSync('policies/catch.onnx') && existsSync('policies/throw.onnx');
+
+function planckStage(
+  pattern: string,
+  policies: { catch: Policy; throw: Policy } = createReferencePolicies(),
+  options = {},
+): Stage {
+  const r = createJugglerSession({ pattern, policies, options });
   if (!r.ok) throw new Error(r.message);
-  const session = r.session;
-  const onStage = () => {
-    const s = session.snapshot();
-    let n = 0;
-    for (let i = 0; i < s.ballCount; i++) {
-      const st = s.ballState[i];
-      if (st === BALL_AIRBORNE || st === BALL_HELD_RIGHT || st === BALL_HELD_LEFT) n++;
-    }
-    return n;
-  };
-  return { session, onStage };
+  return snapshotStage(r.session);
 }
 
 describe('the session as a model (planck, reference controller)', () => {
@@ -31,5 +30,27 @@ describe('the session as a model (planck, reference controller)', () => {
       settleSteps: 800,
       perfectHands: false,
     });
+  }, 240_000);
+});
+
+describe.skipIf(!HAVE_POLICIES)('the session as a model (planck, learned, human noise)', () => {
+  // Each run starts on 9, which drops within 3 s (its first drop at 2.4 s with seed 0).
+  it('goes on after drops over a few short sequences from 9 (3; MODEL_LEARNED_RUNS)', async () => {
+    const runs = Number(process.env.MODEL_LEARNED_RUNS ?? 3);
+    const loaded = await loadPolicyFolder('policies');
+    if (!loaded.ok) throw new Error(loaded.message);
+    const { dropped } = await checkSessionModel(
+      (p, v) => planckStage(p, loaded.policies, { noiseScale: 1, seed: v }),
+      {
+        runs,
+        seed: Number(process.env.MODEL_SEED ?? 152027),
+        settleSteps: 600,
+        perfectHands: false,
+        maxCommands: 10,
+        start: { pattern: '9', steps: 300 },
+      },
+    );
+    // Every run dropped (9 from the start): the runs did test the juggle after a drop.
+    expect(dropped).toBe(runs);
   }, 240_000);
 });

@@ -62,6 +62,11 @@ export class BallsInPlay {
     return true;
   }
 
+  /** Takes every feed off the list (a fresh start). */
+  clearFeeds(): void {
+    this.feeds.length = 0;
+  }
+
   /** The airborne ball due to `hand` soonest, or null. */
   incomingFor(hand: Hand): BallBook | null {
     let best: BallBook | null = null;

@@ -80,6 +80,22 @@ export interface DirectorConfig {
   noise?: ExecutionNoise | null;
 }
 
+/**
+ * What a fresh start says of the balls the plan lost: "2 balls were dropped, so the juggler picks
+ * them up and starts" (then the pattern and "afresh"), with those missed (still falling) counted.
+ */
+export function lostBallsWords(dropped: number, missed: number): string {
+  const balls = (n: number) => (n === 1 ? '1 ball' : `${n} balls`);
+  const lost = dropped + missed;
+  const what =
+    dropped === 0
+      ? `${balls(missed)} ${missed === 1 ? 'was' : 'were'} missed`
+      : missed === 0
+        ? `${balls(dropped)} ${dropped === 1 ? 'was' : 'were'} dropped`
+        : `${balls(dropped)} ${dropped === 1 ? 'was' : 'were'} dropped and ${missed} missed`;
+  return `${what}, so the juggler picks ${lost === 1 ? 'it' : 'them'} up and starts`;
+}
+
 /** Both hands, right first: the order in which every phase of a step visits them. */
 const HANDS: readonly Hand[] = [0, 1];
 
@@ -117,6 +133,8 @@ export class Director implements JugglerSession {
   private events: SessionEvent[] = [];
   private fault: string | null = null;
   private pendingSwitch: PendingSwitch | null = null;
+  /** Balls that fell since the juggle (re)started: a switch they spoil restarts the juggle. */
+  private dropsSinceStart = 0;
   /** This step's observations and the hands they belong to, one batch per role. */
   private readonly catchObs: Float32Array;
   private readonly throwObs: Float32Array;
@@ -150,9 +168,12 @@ export class Director implements JugglerSession {
     this.startBalls();
   }
 
-  /** Balls in the hands and fed in along the pattern's own virtual past throws (startup.ts). */
-  private startBalls(): void {
-    const start = startupPlan(this.plan, this.maxThrow + 2);
+  /**
+   * Balls in the hands and fed in along the pattern's own virtual past throws (startup.ts), for a
+   * pattern that starts on `atBeat` of `plan` (the plan itself at the start).
+   */
+  private startBalls(plan: ThrowPlan = this.plan, atBeat = 0): void {
+    const start = startupPlan(plan, this.maxThrow + 2, atBeat);
     for (const h of start.held) {
       const id = this.world.addBallInHand(h.hand);
       this.hands[h.hand].heldSinceS = -Infinity;
@@ -418,6 +439,7 @@ export class Director implements JugglerSession {
         }
       } else if (ev.kind === 'drop') {
         if (book) book.status = 'dropped';
+        this.dropsSinceStart++;
         const diagnosis = diagnoseDrop(
           ball,
           ev.timeS,
@@ -727,17 +749,23 @@ export class Director implements JugglerSession {
     const basePlan = pending ? pending.planBefore : this.plan;
     const from = basePlan.last().pattern ?? (pending ? pending.patternBefore : this.pattern);
     const owed = (b: BallBook) => this.owedThrow(b);
+    const slots = ballSlots(this.balls, this.nextBeat, owed, pending?.feeds);
     const found = findSwitch({
       basePlan,
       from,
       to,
       nextBeat: this.nextBeat,
-      slots: ballSlots(this.balls, this.nextBeat, owed, pending?.feeds),
+      slots,
       airborne: airborneBalls(this.balls, owed, (d) => this.owedCatchTimeS(d), pending?.feeds),
       transition: (startParity) => this.notation.transition(from, to, startParity),
       timeOfBeat: (b) => this.clock.timeOfBeat(b),
     });
-    if (!found.ok) return found;
+    if (!found.ok) {
+      // Balls the plan has lost (dropped, or missed and past their beat): start afresh instead.
+      const missed = slots.filter((b) => b.beat < this.nextBeat).length;
+      if (this.dropsSinceStart + missed === 0) return found;
+      return this.restartInto(to, label, missed);
+    }
     if (pending) this.undoPending(pending);
     this.commitSwitch(found, from, to, label);
     return { ok: true };
@@ -778,6 +806,62 @@ export class Director implements JugglerSession {
         planned.beats > 0 ? ` (${planned.text})` : ''
       }`,
     });
+  }
+
+  /**
+   * A fresh start on `to` after drops spoiled the plan (no transition fits the balls left; `missed`
+   * more are still up but past the beat they were due on): the juggler puts away the balls in its
+   * hands and in the air, picks up those on the floor, and
+   * starts `to` as at the beginning (startup.ts), its first beat one dwell from now. The beat
+   * clock, the books and the wind go on.
+   */
+  private restartInto(to: Pattern, label: string, missed: number): { ok: true } {
+    const why = lostBallsWords(this.dropsSinceStart, missed);
+    for (const b of this.balls.all()) {
+      if (b.status === 'stored' || b.status === 'pending') continue;
+      this.world.storeBall(b.id);
+      b.status = 'stored';
+    }
+    this.balls.clearFeeds();
+    for (const h of this.hands) {
+      h.late = null;
+      h.deferred = null;
+      h.storeOnCatch = false;
+      h.heldSinceS = null;
+      h.releasedEarly.clear();
+      h.wasThrowing = false;
+      h.nextEntry = null;
+    }
+    this.pendingSwitch = null;
+    this.dropsSinceStart = 0;
+    // The first beat at least one dwell (as at the start) from now; even for a sync pattern.
+    const leadS = this.notation.timing(3).dwellS;
+    let startBeat = Math.max(
+      this.nextBeat,
+      this.clock.beatAtOrBefore(this.world.timeS + leadS - 1e-9) + 1,
+    );
+    if (to.schedule.sync && startBeat % 2 !== 0) startBeat++;
+    // Nothing planned until then; the pattern's virtual past (for the start-up) is its own.
+    const fresh = new ThrowPlan({
+      label: 'fresh start',
+      startBeat: this.nextBeat,
+      period: 1,
+      repeats: Infinity,
+      sync: false,
+      throws: [],
+    });
+    fresh.switchAt(startBeat, [patternSegment(to, startBeat)]);
+    this.plan.restore(fresh);
+    this.maxThrow = Math.max(this.maxThrow, to.maxThrow);
+    const from = this.pattern;
+    this.pattern = to;
+    this.startBalls(new ThrowPlan(patternSegment(to, startBeat)), startBeat);
+    this.emit({
+      timeS: this.world.timeS,
+      kind: 'pattern',
+      message: `${label}: ${from.normalized} -> ${to.normalized} at beat ${startBeat}: ${why} ${to.normalized} afresh`,
+    });
+    return { ok: true };
   }
 
   setPattern(pattern: Pattern | string): { ok: true } | { ok: false; message: string } {
