@@ -73,6 +73,19 @@ describe('SessionLifecycle', () => {
     expect(seen.notices).toEqual([]);
   });
 
+  it('Restart starts the pattern it is given (the field’s), not the one juggled', () => {
+    const { settings, seen, juggler } = lifecycle('9');
+    juggler.restart();
+    const field = parsed('3');
+    juggler.restart(field);
+    expect(seen.started.map((s) => s.pattern)).toEqual([parsed('9'), field]);
+    expect(juggler.session?.currentPattern()).toBe(field);
+    expect(settings.pattern).toBe('3');
+    // Without one (a setting that needs a fresh start), the pattern juggled starts again.
+    juggler.restart();
+    expect(seen.started[2].pattern).toBe(field);
+  });
+
   it('says why a switch is refused', () => {
     const { seen, juggler } = lifecycle('3');
     juggler.restart();

@@ -18,7 +18,10 @@ export interface ControlActions {
   typed(): void;
   /** Enter in the field, or an example chosen: juggle the field's pattern. */
   entered(): void;
+  /** A fresh start on the running pattern (a setting that needs one changed). */
   restart(): void;
+  /** The Restart button: a fresh start on the field's pattern. */
+  restartField(): void;
   changeBalls(kind: 'add' | 'remove'): void;
   setWind(windMps2: number): void;
   /** A setting the URL carries changed while juggling on. */
@@ -160,7 +163,7 @@ export function bindControls(
 
   byId('add-ball').addEventListener('click', () => actions.changeBalls('add'));
   byId('remove-ball').addEventListener('click', () => actions.changeBalls('remove'));
-  byId('restart').addEventListener('click', () => actions.restart());
+  byId('restart').addEventListener('click', () => actions.restartField());
 
   const controller = byId<HTMLSelectElement>('controller');
   controller.value = settings.controller;

@@ -65,11 +65,16 @@ export class SessionLifecycle {
   }
 
   /**
-   * Starts the settings' pattern from scratch with the current timing and controller. When it
-   * cannot start (a pattern this body cannot juggle), one notice, and the last good pattern (or
-   * the default) juggles instead: the page never stays without a juggler.
+   * Starts `pattern` (the Restart button passes the field's; default the settings' pattern) from
+   * scratch with the current timing and controller. When it cannot start (a pattern this body
+   * cannot juggle), one notice, and the last good pattern (or the default) juggles instead: the
+   * page never stays without a juggler.
    */
-  restart(): void {
+  restart(pattern?: Pattern): void {
+    if (pattern) {
+      this.pattern = pattern;
+      this.settings.pattern = pattern.input;
+    }
     const created = createSession(
       this.pattern,
       sessionOptionsOf(this.settings),
