@@ -43,6 +43,15 @@ describe('the page after a drop', () => {
     expect(notices.filter((n) => /Cannot switch/.test(n))).toEqual([]);
     expect(await hooks(page, 'pattern')).toBe('3');
     expect(new URL(page.url()).searchParams.get('pattern')).toBe('3');
+    // Said in words where the page shows pattern changes.
+    await page.waitForFunction(
+      () =>
+        /so the juggler picks (it|them) up and starts 3 afresh/.test(
+          document.getElementById('f-change')?.textContent ?? '',
+        ),
+      null,
+      { timeout: 10_000 },
+    );
     // Restart starts what the field shows, not the pattern juggled.
     await page.locator('#pattern').fill('5');
     await page.locator('#restart').click();
