@@ -9,7 +9,7 @@ import type { JugglerSession, SessionEvent, SessionStats } from '../session';
 import { BallsInPlay, type BallBook, type PendingFeed } from './balls';
 import { DirectorBooks } from './books';
 import { createBeatClock, stepsUntil, type BeatClock } from './clock';
-import { createHandStates, type LateThrow } from './handState';
+import { clearHandState, createHandStates, type LateThrow } from './handState';
 import type { DirectorNotation } from './notation';
 import { patternSegment, ThrowPlan, type PlannedThrow } from './plan';
 import {
@@ -84,7 +84,7 @@ export interface DirectorConfig {
  * What a fresh start says of the balls the plan lost: "2 balls were dropped, so the juggler picks
  * them up and starts" (then the pattern and "afresh"), with those missed (still falling) counted.
  */
-export function lostBallsWords(dropped: number, missed: number): string {
+function lostBallsWords(dropped: number, missed: number): string {
   const balls = (n: number) => (n === 1 ? '1 ball' : `${n} balls`);
   const lost = dropped + missed;
   const what =
@@ -811,9 +811,8 @@ export class Director implements JugglerSession {
   /**
    * A fresh start on `to` after drops spoiled the plan (no transition fits the balls left; `missed`
    * more are still up but past the beat they were due on): the juggler puts away the balls in its
-   * hands and in the air, picks up those on the floor, and
-   * starts `to` as at the beginning (startup.ts), its first beat one dwell from now. The beat
-   * clock, the books and the wind go on.
+   * hands and in the air, picks up those on the floor, and starts `to` as at the beginning
+   * (startup.ts), its first beat one dwell from now. The beat clock, the books and the wind go on.
    */
   private restartInto(to: Pattern, label: string, missed: number): { ok: true } {
     const why = lostBallsWords(this.dropsSinceStart, missed);
@@ -823,15 +822,7 @@ export class Director implements JugglerSession {
       b.status = 'stored';
     }
     this.balls.clearFeeds();
-    for (const h of this.hands) {
-      h.late = null;
-      h.deferred = null;
-      h.storeOnCatch = false;
-      h.heldSinceS = null;
-      h.releasedEarly.clear();
-      h.wasThrowing = false;
-      h.nextEntry = null;
-    }
+    for (const h of this.hands) clearHandState(h);
     this.pendingSwitch = null;
     this.dropsSinceStart = 0;
     // The first beat at least one dwell (as at the start) from now; even for a sync pattern.

@@ -48,6 +48,12 @@ function emptyHandState(): HandState {
   };
 }
 
+/** Back to the state of an empty hand at the start of a juggle (a fresh start after drops). */
+export function clearHandState(h: HandState): void {
+  Object.assign(h, { ...emptyHandState(), releasedEarly: h.releasedEarly });
+  h.releasedEarly.clear();
+}
+
 /** The state of both hands, indexed by `Hand` (0 right, 1 left), as at the start of a juggle. */
 export function createHandStates(): readonly [HandState, HandState] {
   return [emptyHandState(), emptyHandState()];
