@@ -132,8 +132,16 @@ export default defineConfig({
   // WebGPU+wasm bundle. Node (CLI, tests) resolves onnxruntime-web itself and is not affected.
   resolve: { alias: [{ find: /^onnxruntime-web$/, replacement: 'onnxruntime-web/wasm' }] },
   // Named up front so the dev server need not discover them (and reload) on the first page view.
+  // gifenc (the GIF worker's) and mediabunny (the video export's) are imported only on an export:
+  // discovered then, they made the dev server re-optimise and reload the page, losing its state.
   optimizeDeps: {
-    include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'planck'],
+    include: [
+      'three',
+      'three/examples/jsm/controls/OrbitControls.js',
+      'planck',
+      'gifenc',
+      'mediabunny',
+    ],
     exclude: ['onnxruntime-web'],
   },
   // ES module workers: the feasibility worker loads onnxruntime-web on demand (a split chunk).

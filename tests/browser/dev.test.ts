@@ -1,6 +1,7 @@
 // `npm start` works: the Vite dev server (same config) serves the app, its CSP admits the dev
-// client, the policies middleware answers (a malformed URL with one line), and the juggler
-// animates with no console errors.
+// client, the policies middleware answers (a malformed URL with one line), the juggler
+// animates with no console errors, and the first GIF export does not reload the page. The server
+// starts on an empty dependency cache, as a first `npm start` does.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -20,13 +21,17 @@ import {
 let server: ViteDevServer;
 let context: BrowserContext;
 let profile = '';
+let cacheDir = '';
 let base = '';
 const errors: string[] = [];
 
 beforeAll(async () => {
   const port = await freePort();
+  // Inside the root (so the dev server serves it), under node_modules (ignored by git).
+  cacheDir = mkdtempSync(join(ROOT, 'node_modules', '.vite-dev-test-'));
   server = await createServer({
     root: ROOT,
+    cacheDir,
     logLevel: 'warn',
     server: { host: '127.0.0.1', port, strictPort: true, open: false },
   });
@@ -53,6 +58,7 @@ afterAll(async () => {
   await context?.close();
   await server?.close();
   if (profile) rmSync(profile, { recursive: true, force: true });
+  if (cacheDir) rmSync(cacheDir, { recursive: true, force: true });
 });
 
 it('the dev server (npm start) serves an animating app and the policies manifest', async () => {
@@ -97,6 +103,40 @@ it('the dev server registers no service worker (offline use is the build’s)', 
   await expect(page.locator('#offline-status').textContent()).resolves.toBe('');
   const sw = await fetch(`${base}sw.js`);
   expect(sw.headers.get('content-type') ?? '').not.toMatch(/javascript/);
+  expect(errors).toEqual([]);
+  await page.close();
+});
+
+it('the first GIF export under the dev server saves the file without reloading the page', async () => {
+  const page = await context.newPage();
+  let loads = 0;
+  page.on('load', () => loads++);
+  await page.goto(`${base}?pattern=531`, { waitUntil: 'domcontentloaded', timeout: 120_000 });
+  await page.waitForFunction(() => 'cascadeDebug' in globalThis, null, { timeout: 120_000 });
+  await waitPoliciesSettled(page, 120_000);
+  await waitFrames(page, 5, 60_000);
+  // The user's state: a marker a reload would lose.
+  await page.evaluate(() => ((globalThis as unknown as { userState: string }).userState = 'kept'));
+  const loadsBefore = loads;
+  for (const [label, value] of [
+    ['Width (px)', '64'],
+    ['Height (px)', '64'],
+    ['Duration (s)', '0.2'],
+    ['Frames per second', '10'],
+  ])
+    await page.getByLabel(label).fill(value);
+  const [file] = await Promise.all([
+    page.waitForEvent('download', { timeout: 120_000 }),
+    page.getByRole('button', { name: 'Save GIF' }).click(),
+  ]);
+  expect(file.suggestedFilename()).toBe('cascade-531-64x64-2f.gif');
+  await expect(page.locator('#export-status').textContent()).resolves.toMatch(/^Saved /);
+  // Give a late dependency re-optimisation time to reload the page, as it did with gifenc.
+  await page.waitForTimeout(3000);
+  expect(loads).toBe(loadsBefore);
+  expect(
+    await page.evaluate(() => (globalThis as unknown as { userState?: string }).userState),
+  ).toBe('kept');
   expect(errors).toEqual([]);
   await page.close();
 });
