@@ -82,7 +82,9 @@ export interface JugglerSession {
   currentPattern(): Pattern;
   /**
    * Switch pattern while juggling (transition throws); returns a message on refusal. Text is
-   * parsed here, with the director's messages for bad notation.
+   * parsed here, with the director's messages for bad notation. After drops, when no transition
+   * fits the balls left, the juggle starts the pattern afresh (docs/director.md); so do addBall
+   * and removeBall.
    */
   setPattern(pattern: Pattern | string): { ok: true } | { ok: false; message: string };
   setWind(windMps2: number): void;
