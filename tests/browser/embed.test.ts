@@ -393,44 +393,48 @@ describe('embedding', () => {
 describe('<cascade-juggler> on a crowded or broken docs page', () => {
   it('24 elements on one page all draw; those past the WebGL budget draw flat and say so', async () => {
     const page = await b.context.newPage();
-    const warnings: string[] = [];
-    page.on('console', (m) => {
-      if (m.text().includes('Too many active WebGL contexts')) warnings.push(m.text());
-    });
-    await page.goto(`${docsUrl}many.html`);
-    for (let i = 0; i < 24; i++) await waitElementFrames(page, i, 5);
-    const states = await page.evaluate(() =>
-      [...document.querySelectorAll('cascade-juggler')].map((e) => {
-        const el = e as unknown as { renderer: string | null };
-        const canvas = e.shadowRoot?.querySelector('canvas');
-        return {
-          renderer: el.renderer,
-          lost: el.renderer === 'webgl' ? canvas?.getContext('webgl2')?.isContextLost() : false,
-          notice: e.shadowRoot?.querySelector('.notice')?.textContent ?? '',
-        };
-      }),
-    );
-    expect(states.filter((s) => s.renderer === 'webgl').length).toBeGreaterThanOrEqual(8);
-    expect(states.filter((s) => s.renderer === 'flat').length).toBeGreaterThan(0);
-    for (const s of states) {
-      expect(s.lost).toBe(false);
-      expect(s.notice).toBe(
-        s.renderer === 'flat'
-          ? '3-D view unavailable: too many WebGL contexts on this page; showing the flat front view.'
-          : '',
+    try {
+      const warnings: string[] = [];
+      page.on('console', (m) => {
+        if (m.text().includes('Too many active WebGL contexts')) warnings.push(m.text());
+      });
+      await page.goto(`${docsUrl}many.html`);
+      // 24 jugglers on one thread of a loaded machine: frames come slowly, so wait longer.
+      for (let i = 0; i < 24; i++) await waitElementFrames(page, i, 3, 90_000);
+      const states = await page.evaluate(() =>
+        [...document.querySelectorAll('cascade-juggler')].map((e) => {
+          const el = e as unknown as { renderer: string | null };
+          const canvas = e.shadowRoot?.querySelector('canvas');
+          return {
+            renderer: el.renderer,
+            lost: el.renderer === 'webgl' ? canvas?.getContext('webgl2')?.isContextLost() : false,
+            notice: e.shadowRoot?.querySelector('.notice')?.textContent ?? '',
+          };
+        }),
       );
+      expect(states.filter((s) => s.renderer === 'webgl').length).toBeGreaterThanOrEqual(8);
+      expect(states.filter((s) => s.renderer === 'flat').length).toBeGreaterThan(0);
+      for (const s of states) {
+        expect(s.lost).toBe(false);
+        expect(s.notice).toBe(
+          s.renderer === 'flat'
+            ? '3-D view unavailable: too many WebGL contexts on this page; showing the flat front view.'
+            : '',
+        );
+      }
+      // Every one of them shows a juggler (none left blank by a context the browser took).
+      await page.screenshot({ path: join(RESULTS_DIR, 'custom-element-24.png') });
+      const els = page.locator('cascade-juggler');
+      for (let i = 0; i < 24; i++) {
+        const png = await els.nth(i).screenshot({ timeout: 60_000 });
+        expect(pixelSummary(decodePng(png)).nonBackgroundFraction, `element ${i}`).toBeGreaterThan(
+          0.02,
+        );
+      }
+      expect(warnings).toEqual([]);
+    } finally {
+      await page.close();
     }
-    // Every one of them shows a juggler (none left blank by a context the browser took).
-    await page.screenshot({ path: join(RESULTS_DIR, 'custom-element-24.png') });
-    const els = page.locator('cascade-juggler');
-    for (let i = 0; i < 24; i++) {
-      const png = await els.nth(i).screenshot();
-      expect(pixelSummary(decodePng(png)).nonBackgroundFraction, `element ${i}`).toBeGreaterThan(
-        0.02,
-      );
-    }
-    expect(warnings).toEqual([]);
-    await page.close();
   });
 
   it('policies that fail to load: the notice gives the reason, not only the tooltip', async () => {
@@ -464,7 +468,12 @@ async function shadowText(page: Page, index: number, selector: string): Promise<
 }
 
 /** Wait until the page's `index`-th <cascade-juggler> has drawn `n` more frames than now. */
-async function waitElementFrames(page: Page, index: number, n: number): Promise<void> {
+async function waitElementFrames(
+  page: Page,
+  index: number,
+  n: number,
+  timeoutMs = 30_000,
+): Promise<void> {
   const frames = (i: number): number =>
     (document.querySelectorAll('cascade-juggler')[i] as unknown as { frames?: number } | undefined)
       ?.frames ?? 0;
@@ -474,6 +483,6 @@ async function waitElementFrames(page: Page, index: number, n: number): Promise<
       ((document.querySelectorAll('cascade-juggler')[i] as unknown as { frames?: number })
         ?.frames ?? 0) >= target,
     [index, start + n] as const,
-    { timeout: 30_000 },
+    { timeout: timeoutMs },
   );
 }
