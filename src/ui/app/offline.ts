@@ -77,7 +77,17 @@ export function registerOffline(): void {
   else show('pending', 'preparing offline use…');
 
   container.register('./sw.js', { scope: './' }).then(
-    (registration) => {
+    (registration: ServiceWorkerRegistration | undefined) => {
+      // A browser that blocks service workers (a policy, an automation setting) may answer
+      // without a registration.
+      if (!registration) {
+        show(
+          'failed',
+          'offline use unavailable',
+          'This browser did not register the service worker.',
+        );
+        return;
+      }
       // Watch each new worker's install, also one begun before this page listened.
       const watched = new WeakSet<ServiceWorker>();
       const watch = (installing: ServiceWorker | null): void => {
