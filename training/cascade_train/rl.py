@@ -516,7 +516,7 @@ def train(s: RLSettings) -> dict:
     summary = {
         "runDir": str(run_dir),
         "export": result,
-        "timeSplit": {**meta["timeSplit"], "exportS": round(export_seconds, 1)},
+        "timeSplit": {**meta["timeSplit"], "exportS": round(export_seconds, 3)},
         **{k: meta[k] for k in ("steps", "rlUpdates", "referenceQueries", "trainingSeconds", "validation")},
     }
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2))
