@@ -29,7 +29,10 @@ canvas { display: block; width: 100%; height: 100%; }
   padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473; }
 .margin:empty { display: none; }
 .notice { position: absolute; left: 6px; top: 6px; right: 6px; margin: 0; font: 12px system-ui, sans-serif;
-  background: #fff4e5; border-left: 3px solid #e0a21b; padding: 3px 6px; }
+  background: #fff4e5; border-left: 3px solid #e0a21b; padding: 3px 6px;
+  white-space: nowrap; overflow: hidden; text-overflow: ellipsis; cursor: default; }
+/* One line, so a small element still shows its juggler; the whole text on hover or focus. */
+.notice:hover, .notice:focus { white-space: normal; }
 .notice:empty { display: none; }
 `;
 
@@ -62,6 +65,7 @@ export class CascadeJugglerElement extends HTMLElement {
     this.noticeBox = document.createElement('p');
     this.noticeBox.className = 'notice';
     this.noticeBox.setAttribute('role', 'status');
+    this.noticeBox.tabIndex = 0;
     root.append(style, this.canvas, this.badge, this.marginBadge, this.noticeBox);
   }
 
@@ -147,16 +151,22 @@ export class CascadeJugglerElement extends HTMLElement {
     };
   }
 
+  /** The notice's text, also as its title: the box shows one line until hovered or focused. */
+  private setNotice(text: string): void {
+    this.noticeBox.textContent = text;
+    this.noticeBox.title = text;
+  }
+
   private restart(): void {
     this.generation++;
     this.juggler?.dispose();
     this.lease?.release();
     this.lease = null;
-    this.noticeBox.textContent = '';
+    this.setNotice('');
     const { settings, notices } = this.settings();
-    if (notices.length) this.noticeBox.textContent = notices.join(' ');
+    if (notices.length) this.setNotice(notices.join(' '));
     const say = (m: string): void => {
-      this.noticeBox.textContent = `${this.noticeBox.textContent ?? ''} ${m}`.trim();
+      this.setNotice(`${this.noticeBox.textContent ?? ''} ${m}`.trim());
     };
     const makeView = this.viewMaker(settings, say);
     const policies = this.getAttribute('policies');
