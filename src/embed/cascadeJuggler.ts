@@ -23,16 +23,20 @@ export const NO_WEBGL_NOTICE =
 const SHADOW_CSS = `
 :host { display: inline-block; position: relative; width: 480px; height: 360px; }
 canvas { display: block; width: 100%; height: 100%; }
-.badge { position: absolute; right: 6px; bottom: 6px; font: 11px system-ui, sans-serif;
-  padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473; }
-.margin { position: absolute; left: 6px; bottom: 6px; font: 11px system-ui, sans-serif;
-  padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473; }
+.badge, .margin { position: absolute; bottom: 6px; font: 11px system-ui, sans-serif;
+  padding: 1px 6px; border-radius: 8px; background: rgba(255,255,255,.8); color: #5b6473;
+  white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
+/* Side by side even in a small element: the margin takes the left 60 %, the controller the rest. */
+.badge { right: 6px; max-width: calc(40% - 21px); }
+.margin { left: 6px; max-width: calc(60% - 21px); }
 .margin:empty { display: none; }
 .notice { position: absolute; left: 6px; top: 6px; right: 6px; margin: 0; font: 12px system-ui, sans-serif;
-  background: #fff4e5; border-left: 3px solid #e0a21b; padding: 3px 6px;
-  white-space: nowrap; overflow: hidden; text-overflow: ellipsis; cursor: default; }
-/* One line, so a small element still shows its juggler; the whole text on hover or focus. */
-.notice:hover, .notice:focus { white-space: normal; }
+  background: #fff4e5; border-left: 3px solid #e0a21b; padding: 3px 6px 0;
+  border-bottom: 3px solid #fff4e5; /* not padding: a clamped third line would show through it */
+  display: -webkit-box; -webkit-box-orient: vertical; -webkit-line-clamp: 2; line-clamp: 2;
+  overflow: hidden; cursor: default; }
+/* Two lines at most, so a small element still shows its juggler; the whole text on hover or focus. */
+.notice:hover, .notice:focus { -webkit-line-clamp: unset; line-clamp: none; }
 .notice:empty { display: none; }
 `;
 
@@ -151,7 +155,7 @@ export class CascadeJugglerElement extends HTMLElement {
     };
   }
 
-  /** The notice's text, also as its title: the box shows one line until hovered or focused. */
+  /** The notice's text, also as its title: the box shows two lines until hovered or focused. */
   private setNotice(text: string): void {
     this.noticeBox.textContent = text;
     this.noticeBox.title = text;
