@@ -3,21 +3,20 @@
 // as the three.js view's 2D mode, without its shading; a 3D request is drawn from the front too.
 import { BALL_DROPPED, BALL_STORED, type SceneSnapshot } from '../sim/snapshot';
 import { FrontFrame } from './frontFrame';
+import {
+  BACKGROUND,
+  BODY_COLOUR,
+  css,
+  DROPPED_COLOUR,
+  FALLBACK_BALL_COLOUR,
+  TRAIL_POINTS,
+} from './palette';
 import type { SceneView, ViewMode } from './sceneView';
 import { TrailBuffer } from './trailBuffer';
 
 /** Drawn arm thickness, metres (the three.js view's link radius, doubled). */
 const ARM_WIDTH_M = 0.07;
-/** Points kept per trail (as in the three.js view). */
-const TRAIL_POINTS = 32;
-const BACKGROUND = '#f4f1ea';
-const BODY_COLOUR = '#5b6473';
 const FLOOR_COLOUR = '#b8b0a0';
-const DROPPED_COLOUR = 0x9a9a9a;
-
-function css(colour: number): string {
-  return `#${colour.toString(16).padStart(6, '0')}`;
-}
 
 export class FlatView implements SceneView {
   private readonly ctx: CanvasRenderingContext2D;
@@ -67,7 +66,7 @@ export class FlatView implements SceneView {
     const h = this.canvas.height;
     const b = this.frontFrame.update(snap, this.width, this.height);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.fillStyle = BACKGROUND;
+    ctx.fillStyle = css(BACKGROUND);
     ctx.fillRect(0, 0, w, h);
     // Metres to pixels, y up.
     const sx = w / (b.right - b.left);
@@ -81,7 +80,7 @@ export class FlatView implements SceneView {
     ctx.lineTo(3, 0);
     ctx.stroke();
 
-    ctx.fillStyle = BODY_COLOUR;
+    ctx.fillStyle = css(BODY_COLOUR);
     if (snap.torso.length >= 6) {
       ctx.beginPath();
       ctx.moveTo(snap.torso[0], snap.torso[1]);
@@ -94,7 +93,7 @@ export class FlatView implements SceneView {
     ctx.arc(snap.headCentre[0], snap.headCentre[1], snap.headRadiusM, 0, 2 * Math.PI);
     ctx.fill();
 
-    ctx.strokeStyle = BODY_COLOUR;
+    ctx.strokeStyle = css(BODY_COLOUR);
     ctx.lineWidth = ARM_WIDTH_M;
     ctx.lineCap = 'round';
     ctx.lineJoin = 'round';
@@ -119,7 +118,7 @@ export class FlatView implements SceneView {
       const x = snap.balls[i * 4];
       const y = snap.balls[i * 4 + 1];
       const colour = css(
-        snap.ballState[i] === BALL_DROPPED ? DROPPED_COLOUR : (colours[i] ?? 0xd94f30),
+        snap.ballState[i] === BALL_DROPPED ? DROPPED_COLOUR : (colours[i] ?? FALLBACK_BALL_COLOUR),
       );
       if (this.showTrails) {
         trail.push(x, y, 0);

@@ -5,6 +5,13 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { BALL_DROPPED, BALL_STORED, type SceneSnapshot } from '../sim/snapshot';
 import { FrontFrame } from './frontFrame';
+import {
+  BACKGROUND,
+  BODY_COLOUR,
+  DROPPED_COLOUR,
+  FALLBACK_BALL_COLOUR,
+  TRAIL_POINTS,
+} from './palette';
 import type { SceneView, ViewMode } from './sceneView';
 import { TrailBuffer } from './trailBuffer';
 
@@ -12,14 +19,9 @@ export type { ViewMode } from './sceneView';
 
 /** Radius of the drawn arm links, metres (drawing only; the physics has its own shapes). */
 const ARM_RADIUS_M = 0.035;
-/** Points kept per trail (about 0.5 s at 60 frames a second). */
-const TRAIL_POINTS = 32;
 /** Drawn torso thickness and its gap behind the arms' plane, metres (drawing only). */
 const TORSO_DEPTH_M = 0.22;
 const TORSO_GAP_M = 0.06;
-const BACKGROUND = 0xf4f1ea;
-const BODY_COLOUR = 0x5b6473;
-const DROPPED_COLOUR = 0x9a9a9a;
 
 export interface JugglerViewOptions {
   mode: ViewMode;
@@ -258,7 +260,8 @@ export class JugglerView implements SceneView {
       const y = snap.balls[i * 4 + 1];
       mesh.position.set(x, y, 0);
       mesh.scale.setScalar(snap.ballRadiusM);
-      const colour = snap.ballState[i] === BALL_DROPPED ? DROPPED_COLOUR : (colours[i] ?? 0xd94f30);
+      const colour =
+        snap.ballState[i] === BALL_DROPPED ? DROPPED_COLOUR : (colours[i] ?? FALLBACK_BALL_COLOUR);
       (mesh.material as THREE.MeshStandardMaterial).color.setHex(colour);
       if (this.showTrails) {
         trail.buffer.push(x, y, 0);
