@@ -3,7 +3,7 @@
 // Prints one JSON line per run: `npx tsx scripts/actuation-study.ts`.
 import { RevoluteJoint, Vec2, World, type Body } from 'planck';
 import { defaultJugglerDef, JOINT_COUNT, type JugglerDef } from '../src/sim/def';
-import { createWorld } from '../src/sim/world';
+import { createWorld, segmentMassData } from '../src/sim/world';
 
 interface ActuationResult {
   method: string;
@@ -40,13 +40,7 @@ function buildTorqueArm(def: JugglerDef): {
   for (let k = 0; k < JOINT_COUNT; k++) {
     const seg = def.segments[k];
     const body = world.createBody({ type: 'dynamic', position: new Vec2(x, y), allowSleep: false });
-    const com = seg.comFraction * seg.lengthM;
-    const rg = seg.gyrationFraction * seg.lengthM;
-    body.setMassData({
-      mass: seg.massKg,
-      center: new Vec2(0, -com),
-      I: seg.massKg * (rg * rg + com * com),
-    });
+    body.setMassData(segmentMassData(seg));
     const j = world.createJoint(new RevoluteJoint({}, parent, body, new Vec2(x, y)));
     if (!j) throw new Error('planck refused a joint');
     bodies.push(body);

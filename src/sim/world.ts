@@ -2,7 +2,7 @@
 // Fixed 10 ms control step; joint motors as implicit servos; catches/releases between steps.
 import { World, Vec2, RevoluteJoint, type Body } from 'planck';
 import type { Hand } from '../siteswap/types';
-import { JOINT_COUNT, validateJugglerDef, type JugglerDef } from './def';
+import { JOINT_COUNT, validateJugglerDef, type JugglerDef, type SegmentDef } from './def';
 import type { WorldEvent } from './events';
 import { armLengths, type ArmLengths } from './kinematics';
 import {
@@ -41,6 +41,16 @@ interface ArmState {
   heldBall: number;
   /** Palm position at the start of the current step (for swept catch checks). */
   palmStart: Float64Array;
+}
+
+/**
+ * A link's mass data in its body frame (the body's origin at the joint, the link hanging along
+ * −y): its mass, its centre of mass, and its inertia about the joint (parallel-axis theorem).
+ */
+export function segmentMassData(seg: SegmentDef): { mass: number; center: Vec2; I: number } {
+  const com = seg.comFraction * seg.lengthM;
+  const rg = seg.gyrationFraction * seg.lengthM;
+  return { mass: seg.massKg, center: new Vec2(0, -com), I: seg.massKg * (rg * rg + com * com) };
 }
 
 /** The simulated juggler and its balls. Create with `createWorld`. */
@@ -113,14 +123,8 @@ export class JugglerWorld {
         angle: 0,
         allowSleep: false,
       });
-      const com = seg.comFraction * seg.lengthM;
-      const rg = seg.gyrationFraction * seg.lengthM;
       // No fixtures: nothing collides (thesis: no ball-body or body-body collisions); mass is set.
-      body.setMassData({
-        mass: seg.massKg,
-        center: new Vec2(0, -com),
-        I: seg.massKg * (rg * rg + com * com),
-      });
+      body.setMassData(segmentMassData(seg));
       const jd = def.joints[k];
       // Anatomical [lower, upper] mirrors to planck [-upper, -lower] on the left arm.
       const lower = sign > 0 ? jd.lowerRad : -jd.upperRad;
